@@ -1,0 +1,1 @@
+# Binding layer only (issue 4 fills this in).
