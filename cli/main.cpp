@@ -1,0 +1,44 @@
+// primseg command-line entry: dispatches to the commands (segment, info, eval).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "command_line.h"
+#include "commands.h"
+#include "exit_codes.h"
+
+#if __has_include("eval_command.h")
+#include "eval_command.h"
+#define PRIMSEG_HAS_EVAL_COMMAND 1
+#endif
+
+int main(int argc, char** argv) {
+  using namespace primseg::cli;
+  if (argc < 2) {
+    printUsageError("", "missing command (segment, info or eval)");
+    return kExitUsage;
+  }
+  const std::string command = argv[1];
+  // Each command sees its own arguments with arguments[0] = the command name.
+  const std::vector<std::string> arguments(argv + 1, argv + argc);
+  if (command == "--help" || command == "-h" || command == "help") {
+    printMainHelp();
+    return kExitOk;
+  }
+  if (command == "--version" || command == "-V") {
+    std::printf("primseg %s\n", PRIMSEG_VERSION);
+    return kExitOk;
+  }
+  if (command == "segment") return runSegmentCommand(arguments);
+  if (command == "info") return runInfoCommand(arguments);
+  if (command == "eval") {
+#ifdef PRIMSEG_HAS_EVAL_COMMAND
+    return runEvalCommand(argc - 1, argv + 1);
+#else
+    printError("the eval command is not part of this build");
+    return kExitUsage;
+#endif
+  }
+  printUsageError("", "unknown command '" + command + "' (segment, info or eval)");
+  return kExitUsage;
+}
