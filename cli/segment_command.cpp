@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -177,13 +178,19 @@ void printSummary(std::FILE* out, const SegmentSettings& settings, const Mesh& m
     typeCounts += (typeCounts.empty() ? "" : ", ") + std::to_string(perType[t]) + " " +
                   primitiveTypeName(type);
   }
-  std::string stop = stopRuleName(settings.options.stop);
-  if (settings.options.stop == StopRule::kClusterCount &&
-      segmentation.clusters.size() != settings.options.clusterCount) {
-    stop += ", " + std::to_string(settings.options.clusterCount) + " asked";
+  std::string stop = "automatic count";
+  if (settings.options.stop == StopRule::kClusterCount) {
+    stop = "--clusters " + std::to_string(settings.options.clusterCount);
+    if (segmentation.clusters.size() != settings.options.clusterCount) {
+      stop += ", clamped to what the mesh allows";
+    }
+  } else if (settings.options.stop == StopRule::kErrorBound) {
+    char bound[48];
+    std::snprintf(bound, sizeof bound, "--max-error %g", settings.options.maxError);
+    stop = bound;
   }
-  std::fprintf(out, "%zu clusters (%s): %s\n", segmentation.clusters.size(), stop.c_str(),
-               typeCounts.c_str());
+  std::fprintf(out, "%zu cluster%s (%s): %s\n", segmentation.clusters.size(),
+               segmentation.clusters.size() == 1 ? "" : "s", stop.c_str(), typeCounts.c_str());
   const double diagonal = mesh.bboxDiagonal();
   std::fprintf(out, "residuals: max RMS %.3g, max distance %.3g (%.2g of the diagonal %.6g)\n",
                maxRms, maxError, diagonal > 0.0 ? maxError / diagonal : 0.0, diagonal);
@@ -219,7 +226,8 @@ int runSegmentCommand(const std::vector<std::string>& arguments) {
   const Clock::time_point segmentStart = Clock::now();
   std::optional<Expected<SegmentationRun>> segmented;
   {
-    ProgressLine progress("primseg: segmenting " + settings.inputPath);
+    ProgressLine progress("primseg: segmenting " +
+                          std::filesystem::path(settings.inputPath).filename().string());
     segmented.emplace(segmentMesh(mesh, settings.options, progress.callback()));
   }
   if (!segmented->ok()) {
