@@ -153,8 +153,25 @@ class YamlSubsetParser {
     return true;
   }
 
+  // Nesting deeper than any label file needs is rejected, so hostile input cannot exhaust the
+  // stack through the recursion below.
+  static constexpr int kMaxDepth = 64;
+
+  bool enter(uint32_t line) {
+    if (++depth_ <= kMaxDepth) return true;
+    fail(line, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+    return false;
+  }
+
   // Parses the block node that starts at lines_[pos_].
   bool parseNodeAt(YamlNode& out) {
+    if (!enter(lines_[pos_].number)) return false;
+    const bool parsed = parseNodeAtUnguarded(out);
+    --depth_;
+    return parsed;
+  }
+
+  bool parseNodeAtUnguarded(YamlNode& out) {
     const Line& line = lines_[pos_];
     out.line = line.number;
     if (isSequenceItem(line.content)) return parseSequence(line.indent, out);
@@ -244,13 +261,16 @@ class YamlSubsetParser {
       out.kind = YamlNode::Kind::kScalar;
       return unquoteScalar(text, number, out.scalar);
     }
-    while (!flowIsClosed(text)) {
+    FlowBracketScan scan;
+    scan.feed(text);
+    while (scan.depth > 0) {
       if (pos_ >= lines_.size() || lines_[pos_].indent <= ownerIndent) {
         fail(number, "unterminated flow sequence '['");
         return false;
       }
       text += ' ';
       text += lines_[pos_].content;
+      scan.feed(lines_[pos_].content);  // only the new part: long lists stay linear
       ++pos_;
     }
     size_t i = 0;
@@ -263,24 +283,34 @@ class YamlSubsetParser {
     return true;
   }
 
-  static bool flowIsClosed(const std::string& text) {
+  // Bracket depth of a flow sequence read so far (quotes respected), fed line by line.
+  struct FlowBracketScan {
     int depth = 0;
     char quote = 0;
-    for (char c : text) {
-      if (quote) {
-        if (c == quote) quote = 0;
-      } else if (c == '\'' || c == '"') {
-        quote = c;
-      } else if (c == '[') {
-        ++depth;
-      } else if (c == ']') {
-        --depth;
+    void feed(const std::string& text) {
+      for (char c : text) {
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '\'' || c == '"') {
+          quote = c;
+        } else if (c == '[') {
+          ++depth;
+        } else if (c == ']') {
+          --depth;
+        }
       }
     }
-    return depth <= 0;
-  }
+  };
 
   bool parseFlowSequence(const std::string& text, size_t& i, uint32_t number, YamlNode& out) {
+    if (!enter(number)) return false;
+    const bool parsed = parseFlowSequenceUnguarded(text, i, number, out);
+    --depth_;
+    return parsed;
+  }
+
+  bool parseFlowSequenceUnguarded(const std::string& text, size_t& i, uint32_t number,
+                                  YamlNode& out) {
     out.kind = YamlNode::Kind::kSequence;
     out.line = number;
     ++i;  // '['
@@ -393,6 +423,7 @@ class YamlSubsetParser {
   std::string name_;
   std::vector<Line> lines_;
   size_t pos_ = 0;
+  int depth_ = 0;
   std::optional<Error> error_;
 };
 

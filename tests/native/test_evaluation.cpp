@@ -620,7 +620,70 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"garbage after list", "surfaces:\n- type: Plane\n  face_indices: [0] x\n",
                       "unexpected text"},
         MalformedCase{"empty", "# only a comment\n", "no YAML content"},
+        MalformedCase{"deep flow nesting",
+                      "surfaces: " + std::string(100000, '[') + std::string(100000, ']') + "\n",
+                      ":1: nesting deeper than"},
+        MalformedCase{"deep block nesting",
+                      "surfaces:\n" +
+                          [] {
+                            std::string items;
+                            for (int i = 0; i < 5000; ++i) items += "- ";
+                            return items + "1\n";
+                          }(),
+                      ":2: nesting deeper than"},
         MalformedCase{"binary", std::string("surfaces:\n  \0\x01: 2\n", 18), "bad.yml"}));
+
+// Mutated and truncated versions of a valid file: every one parses or fails with a message that
+// names the file; none crashes or hangs.
+TEST(TruthYaml, SurvivesMutatedInput) {
+  const std::string valid =
+      "mesh_to_step_scale: 2.0 # c\n"
+      "surfaces:\n"
+      "- type: Plane\n"
+      "  location: [1.0, 2.0, 3.0]\n"
+      "  z_axis: [0.0, 0.0, 1.0]\n"
+      "  face_indices: [0, 1,\n"
+      "    2]\n"
+      "- type: 'Cylinder'\n"
+      "  radius: 2.5\n"
+      "  face_indices:\n"
+      "  - 3\n"
+      "  - 4\n";
+  ASSERT_TRUE(parseGroundTruth(valid, "m.yml", 6).ok());
+  std::mt19937 random(7);
+  const std::string alphabet = "-:[],#'\" \n\t0123456789abz.\r{}&|";
+  size_t failures = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = valid;
+    const int edits = 1 + static_cast<int>(random() % 4);
+    for (int e = 0; e < edits && !text.empty(); ++e) {
+      const size_t at = random() % text.size();
+      switch (random() % 4) {
+        case 0:
+          text[at] = alphabet[random() % alphabet.size()];
+          break;
+        case 1:
+          text.erase(at, 1 + random() % 8);
+          break;
+        case 2:
+          text.insert(at, 1, alphabet[random() % alphabet.size()]);
+          break;
+        default:
+          text.resize(at);
+          break;
+      }
+    }
+    Expected<GroundTruth> truth = parseGroundTruth(text, "m.yml", 6);
+    if (truth.ok()) {
+      for (uint32_t s : truth.value().faceSurface)
+        EXPECT_TRUE(s == kNoTruthLabel || s < truth.value().surfaces.size());
+    } else {
+      ++failures;
+      EXPECT_EQ(truth.error().message.rfind("m.yml:", 0), 0u) << truth.error().message;
+    }
+  }
+  EXPECT_GT(failures, 0u);  // the mutations do reach the error paths
+}
 
 TEST(TruthYaml, ReadGroundTruthFileNamesAMissingFile) {
   Mesh mesh = planarStrip(1);
