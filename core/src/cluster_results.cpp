@@ -1,0 +1,151 @@
+#include "cluster_results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "merge_cost.h"
+#include "primitive_fitter.h"
+#include "refit.h"
+
+namespace primseg {
+namespace {
+
+/// At most this many points per cluster drive the nonlinear refit (a deterministic stride);
+/// all points are still measured afterwards.
+constexpr size_t kMaxRefitPoints = 4000;
+
+std::vector<std::vector<uint32_t>> verticesOfClusters(const Mesh& mesh,
+                                                      const std::vector<uint32_t>& labels,
+                                                      size_t clusterCount) {
+  std::vector<std::vector<uint32_t>> vertices(clusterCount);
+  std::vector<uint32_t> lastClusterOfVertex(mesh.vertexCount(), UINT32_MAX);
+  // A vertex touching a cluster through several faces is listed once per run; sort+unique
+  // removes the rest.
+  for (size_t f = 0; f < mesh.faceCount(); ++f)
+    for (uint32_t v : mesh.faces[f])
+      if (lastClusterOfVertex[v] != labels[f]) {
+        lastClusterOfVertex[v] = labels[f];
+        vertices[labels[f]].push_back(v);
+      }
+  for (auto& list : vertices) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return vertices;
+}
+
+Primitive toModelFrame(Primitive p, const NormalizedFrame& frame) {
+  p.point = frame.toModel(p.point);
+  p.radius *= frame.diagonal;
+  p.axialMin *= frame.diagonal;
+  p.axialMax *= frame.diagonal;
+  return p;
+}
+
+}  // namespace
+
+std::vector<Primitive> fitClusterPrimitives(const Mesh& mesh, const NormalizedFrame& frame,
+                                            const std::vector<uint32_t>& faceLabels,
+                                            const std::vector<PrimitiveType>& clusterTypes,
+                                            PrimitiveTypeMask allowedTypes) {
+  const size_t clusterCount = clusterTypes.size();
+  std::vector<ClusterStats> stats(clusterCount);
+  std::vector<bool> started(clusterCount, false);
+  for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+    const uint32_t c = faceLabels[f];
+    const ClusterStats face = ClusterStats::ofFace(mesh, f, frame);
+    if (!started[c]) {
+      stats[c] = face;
+      started[c] = true;
+    } else {
+      stats[c].absorb(face);
+    }
+  }
+  std::vector<Primitive> primitives(clusterCount);
+  for (size_t c = 0; c < clusterCount; ++c) {
+    PrimitiveFit fit = primitiveFitters()[static_cast<int>(clusterTypes[c])]->fit(stats[c]);
+    if (!fit.valid) {
+      const ClusterSummary none{PrimitiveType::kPlane, 0.0, 0.0};
+      PrimitiveChoice choice = choosePrimitive(stats[c], none, none, allowedTypes);
+      fit = choice.valid ? choice.fit : planeFitter().fit(stats[c]);
+    }
+    primitives[c] = fit.primitive;
+  }
+  return primitives;
+}
+
+Segmentation finishSegmentation(const Mesh& mesh, const NormalizedFrame& frame,
+                                std::vector<uint32_t> faceLabels,
+                                const std::vector<Primitive>& normalizedPrimitives) {
+  const size_t clusterCount = normalizedPrimitives.size();
+  Segmentation result;
+  result.clusters.resize(clusterCount);
+  const auto clusterVertices = verticesOfClusters(mesh, faceLabels, clusterCount);
+
+  std::vector<float> vertexError(mesh.vertexCount(), std::numeric_limits<float>::infinity());
+  for (size_t c = 0; c < clusterCount; ++c) {
+    const auto& vertexIds = clusterVertices[c];
+    std::vector<Eigen::Vector3d> points;
+    const size_t stride = std::max<size_t>(1, vertexIds.size() / kMaxRefitPoints);
+    for (size_t i = 0; i < vertexIds.size(); i += stride)
+      points.push_back(frame.toNormalized(mesh.vertices[vertexIds[i]]));
+    Primitive primitive = refitPrimitive(normalizedPrimitives[c], points);
+
+    Cluster& cluster = result.clusters[c];
+    cluster.id = static_cast<uint32_t>(c);
+    double sumSquares = 0.0, maxDistance = 0.0;
+    double axialMin = std::numeric_limits<double>::infinity(), axialMax = -axialMin;
+    for (uint32_t v : vertexIds) {
+      const Eigen::Vector3d p = frame.toNormalized(mesh.vertices[v]);
+      const double d = distanceToPrimitive(primitive, p);
+      sumSquares += d * d;
+      maxDistance = std::max(maxDistance, d);
+      const double axial = (p - primitive.point).dot(primitive.axis);
+      axialMin = std::min(axialMin, axial);
+      axialMax = std::max(axialMax, axial);
+      vertexError[v] = std::min(vertexError[v], static_cast<float>(d * frame.diagonal));
+    }
+    if (primitive.type == PrimitiveType::kCylinder && !vertexIds.empty()) {
+      // Report the axis point at the middle of the cluster's extent.
+      primitive.point += 0.5 * (axialMin + axialMax) * primitive.axis;
+      const double half = 0.5 * (axialMax - axialMin);
+      axialMin = -half;
+      axialMax = half;
+    }
+    if ((primitive.type == PrimitiveType::kCylinder || primitive.type == PrimitiveType::kCone) &&
+        !vertexIds.empty()) {
+      primitive.axialMin = axialMin;
+      primitive.axialMax = axialMax;
+    }
+    cluster.primitive = toModelFrame(primitive, frame);
+    const double count = std::max<double>(1.0, static_cast<double>(vertexIds.size()));
+    cluster.rms = std::sqrt(sumSquares / count) * frame.diagonal;
+    cluster.maxError = maxDistance * frame.diagonal;
+  }
+  for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+    Cluster& cluster = result.clusters[faceLabels[f]];
+    ++cluster.faceCount;
+    cluster.area += mesh.faceAreas[f];
+  }
+  for (float& e : vertexError)
+    if (!std::isfinite(e)) e = 0.0f;  // vertices no face uses
+  result.vertexError = std::move(vertexError);
+
+  for (size_t e = 0; e < mesh.edgeVertices.size(); ++e) {
+    const uint32_t begin = mesh.edgeFaceOffsets[e], end = mesh.edgeFaceOffsets[e + 1];
+    bool between = false;
+    for (uint32_t i = begin + 1; i < end && !between; ++i)
+      between = faceLabels[mesh.edgeFaceList[i]] != faceLabels[mesh.edgeFaceList[begin]];
+    if (between) {
+      const auto& ev = mesh.edgeVertices[e];
+      result.boundaryLength += (mesh.vertices[ev[0]] - mesh.vertices[ev[1]]).norm();
+    }
+  }
+  const double diagonal = mesh.bboxDiagonal();
+  result.bdRate = diagonal > 0.0 ? result.boundaryLength / diagonal : 0.0;
+  result.faceLabels = std::move(faceLabels);
+  return result;
+}
+
+}  // namespace primseg

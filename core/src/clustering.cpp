@@ -1,0 +1,311 @@
+#include "clustering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+#include "boundary_smoothness.h"
+#include "cluster_stats.h"
+#include "merge_cost.h"
+#include "primitive_fitter.h"
+
+namespace primseg {
+namespace {
+
+constexpr uint32_t kNone = 0xFFFFFFFFu;
+
+/// Two adjacent clusters and the mesh edges between them.
+struct ClusterPair {
+  uint32_t a = kNone;
+  uint32_t b = kNone;
+  uint32_t version = 0;
+  bool alive = true;
+  double sharedLength = 0.0;  // relative to the bbox diagonal
+  std::vector<uint32_t> sharedEdges;
+  uint32_t other(uint32_t c) const { return c == a ? b : a; }
+};
+
+struct MergeEvaluation {
+  bool valid = false;
+  double cost = 0.0;
+  double smoothness = 0.0;
+  PrimitiveChoice choice;
+};
+
+/// A queued merge; stale entries (version changed) are skipped when popped.
+struct QueueEntry {
+  double cost;
+  double smoothness;
+  uint32_t unionFaces;
+  uint32_t low;
+  uint32_t high;
+  uint32_t pair;
+  uint32_t version;
+};
+
+// Deterministic order: cost, then smoothness (ties on exact CAD data), then the smaller union
+// (balanced growth), then cluster ids. Never floating-point noise alone.
+struct LaterInQueue {
+  bool operator()(const QueueEntry& x, const QueueEntry& y) const {
+    if (x.cost != y.cost) return x.cost > y.cost;
+    if (x.smoothness != y.smoothness) return x.smoothness > y.smoothness;
+    if (x.unionFaces != y.unionFaces) return x.unionFaces > y.unionFaces;
+    if (x.low != y.low) return x.low > y.low;
+    return x.high > y.high;
+  }
+};
+
+class HierarchicalClustering {
+ public:
+  HierarchicalClustering(const Mesh& mesh, const ClusteringOptions& options)
+      : mesh_(mesh), options_(options), frame_(NormalizedFrame::ofMesh(mesh)), turning_(mesh) {}
+
+  Expected<MergeTree> run(const ProgressCallback& progress);
+
+ private:
+  void initialise();
+  MergeEvaluation evaluate(const ClusterPair& pair) const;
+  double smoothnessChange(const ClusterPair& pair) const;
+  void push(uint32_t pairIndex);
+  void merge(uint32_t pairIndex, const MergeEvaluation& evaluation, MergeTree& tree);
+  void detachPair(uint32_t cluster, uint32_t pairIndex);
+  ClusterSummary summary(uint32_t c) const {
+    return {clusterType_[c], clusterError_[c], stats_[c].area()};
+  }
+
+  const Mesh& mesh_;
+  ClusteringOptions options_;
+  NormalizedFrame frame_;
+  BoundaryTurning turning_;
+
+  std::vector<ClusterStats> stats_;  // by cluster id (= id of its founding face)
+  std::vector<PrimitiveType> clusterType_;
+  std::vector<double> clusterError_;
+  std::vector<double> clusterBoundary_;  // boundary length / diagonal
+  std::vector<uint32_t> clusterNode_;    // merge tree node of the cluster
+  std::vector<uint32_t> clusterOfFace_;
+  std::vector<uint32_t> firstFace_, lastFace_, nextFace_;  // face lists per cluster
+  std::vector<double> edgeLength_;                         // relative to the diagonal
+
+  std::vector<ClusterPair> pairs_;
+  std::vector<std::vector<uint32_t>> pairsOfCluster_;
+  std::vector<uint32_t> scratchPairOf_;  // cluster -> pair with the surviving cluster
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, LaterInQueue> queue_;
+};
+
+void HierarchicalClustering::initialise() {
+  const uint32_t faceCount = static_cast<uint32_t>(mesh_.faceCount());
+  stats_.resize(faceCount);
+  clusterType_.assign(faceCount, PrimitiveType::kPlane);
+  clusterError_.assign(faceCount, 0.0);
+  clusterBoundary_.assign(faceCount, 0.0);
+  clusterNode_.resize(faceCount);
+  clusterOfFace_.resize(faceCount);
+  firstFace_.resize(faceCount);
+  lastFace_.resize(faceCount);
+  nextFace_.assign(faceCount, kNone);
+  pairsOfCluster_.assign(faceCount, {});
+  scratchPairOf_.assign(faceCount, kNone);
+
+  edgeLength_.resize(mesh_.edgeVertices.size());
+  for (size_t e = 0; e < mesh_.edgeVertices.size(); ++e) {
+    const auto& ev = mesh_.edgeVertices[e];
+    edgeLength_[e] = (mesh_.vertices[ev[0]] - mesh_.vertices[ev[1]]).norm() / frame_.diagonal;
+  }
+  for (uint32_t f = 0; f < faceCount; ++f) {
+    stats_[f] = ClusterStats::ofFace(mesh_, f, frame_);
+    clusterNode_[f] = f;
+    clusterOfFace_[f] = f;
+    firstFace_[f] = lastFace_[f] = f;
+    for (uint32_t e : mesh_.faceEdges[f]) clusterBoundary_[f] += edgeLength_[e];
+  }
+
+  // One pair per two faces sharing an edge (all pairs around a non-manifold edge).
+  std::unordered_map<uint64_t, uint32_t> pairOfFaces;
+  pairOfFaces.reserve(mesh_.edgeVertices.size() * 2);
+  for (uint32_t e = 0; e < mesh_.edgeVertices.size(); ++e) {
+    const uint32_t begin = mesh_.edgeFaceOffsets[e], end = mesh_.edgeFaceOffsets[e + 1];
+    for (uint32_t i = begin; i < end; ++i)
+      for (uint32_t j = i + 1; j < end; ++j) {
+        uint32_t f = mesh_.edgeFaceList[i], g = mesh_.edgeFaceList[j];
+        if (f == g) continue;
+        if (f > g) std::swap(f, g);
+        const uint64_t key = (static_cast<uint64_t>(f) << 32) | g;
+        auto [it, inserted] = pairOfFaces.try_emplace(key, static_cast<uint32_t>(pairs_.size()));
+        if (inserted) {
+          ClusterPair pair;
+          pair.a = f;
+          pair.b = g;
+          pairs_.push_back(std::move(pair));
+          pairsOfCluster_[f].push_back(it->second);
+          pairsOfCluster_[g].push_back(it->second);
+        }
+        pairs_[it->second].sharedEdges.push_back(e);
+        pairs_[it->second].sharedLength += edgeLength_[e];
+      }
+  }
+  for (uint32_t p = 0; p < pairs_.size(); ++p) push(p);
+}
+
+double HierarchicalClustering::smoothnessChange(const ClusterPair& pair) const {
+  // eq. 7: Σθ(i∪j) - Σθ(i) - Σθ(j) over the vertices of the shared boundary (elsewhere the
+  // boundaries are unchanged), plus Rate(B/D) of the union.
+  const uint32_t a = pair.a, b = pair.b;
+  const auto inA = [&](uint32_t f) { return clusterOfFace_[f] == a; };
+  const auto inB = [&](uint32_t f) { return clusterOfFace_[f] == b; };
+  const auto inUnion = [&](uint32_t f) {
+    const uint32_t c = clusterOfFace_[f];
+    return c == a || c == b;
+  };
+  double change = 0.0;
+  uint32_t visited[64];
+  int visitedCount = 0;
+  for (uint32_t e : pair.sharedEdges) {
+    for (uint32_t v : mesh_.edgeVertices[e]) {
+      bool seen = false;
+      for (int k = 0; k < visitedCount && !seen; ++k) seen = visited[k] == v;
+      if (seen) continue;
+      if (visitedCount < 64) visited[visitedCount++] = v;
+      change +=
+          turning_.turningAt(v, inUnion) - turning_.turningAt(v, inA) - turning_.turningAt(v, inB);
+    }
+  }
+  const double unionBoundary = clusterBoundary_[a] + clusterBoundary_[b] - 2.0 * pair.sharedLength;
+  return change + std::max(0.0, unionBoundary);
+}
+
+MergeEvaluation HierarchicalClustering::evaluate(const ClusterPair& pair) const {
+  MergeEvaluation result;
+  const ClusterStats unionStats = ClusterStats::merged(stats_[pair.a], stats_[pair.b]);
+  const ClusterSummary a = summary(pair.a), b = summary(pair.b);
+  result.choice = choosePrimitive(unionStats, a, b, options_.allowedTypes);
+  if (!result.choice.valid) return result;
+  result.valid = true;
+  double increase = result.choice.fit.errorSum - a.errorSum - b.errorSum;
+  if (increase < kZeroIncreasePerArea * unionStats.area()) increase = 0.0;
+  const double weightedIncrease = result.choice.alpha * increase;  // E_pri (eq. 2)
+  result.smoothness = options_.boundarySmoothness ? smoothnessChange(pair) : 0.0;
+  result.cost = options_.boundarySmoothness ? mergeCost(weightedIncrease, result.smoothness)
+                                            : weightedIncrease;
+  return result;
+}
+
+void HierarchicalClustering::push(uint32_t pairIndex) {
+  ClusterPair& pair = pairs_[pairIndex];
+  ++pair.version;
+  const MergeEvaluation evaluation = evaluate(pair);
+  if (!evaluation.valid) return;
+  queue_.push({evaluation.cost, evaluation.smoothness,
+               stats_[pair.a].faceCount + stats_[pair.b].faceCount, std::min(pair.a, pair.b),
+               std::max(pair.a, pair.b), pairIndex, pair.version});
+}
+
+void HierarchicalClustering::detachPair(uint32_t cluster, uint32_t pairIndex) {
+  auto& list = pairsOfCluster_[cluster];
+  auto it = std::find(list.begin(), list.end(), pairIndex);
+  if (it != list.end()) {
+    *it = list.back();
+    list.pop_back();
+  }
+}
+
+void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& evaluation,
+                                   MergeTree& tree) {
+  ClusterPair& merged = pairs_[pairIndex];
+  const uint32_t a = merged.a, b = merged.b;
+  // The larger cluster survives, so relabelling costs O(F log F) over the whole run.
+  const bool keepA = stats_[a].faceCount > stats_[b].faceCount ||
+                     (stats_[a].faceCount == stats_[b].faceCount && a < b);
+  const uint32_t keep = keepA ? a : b, gone = keepA ? b : a;
+
+  MergeStep step;
+  step.left = clusterNode_[a];
+  step.right = clusterNode_[b];
+  step.cost = static_cast<float>(evaluation.cost);
+  step.type = evaluation.choice.fit.primitive.type;
+  ClusterStats unionStats = ClusterStats::merged(stats_[a], stats_[b]);
+  const double area = unionStats.area();
+  step.relativeRms =
+      area > 0.0
+          ? static_cast<float>(std::sqrt(std::max(0.0, evaluation.choice.fit.errorSum) / area))
+          : 0.0f;
+  tree.steps.push_back(step);
+  clusterNode_[keep] = tree.faceCount + static_cast<uint32_t>(tree.steps.size()) - 1;
+
+  clusterBoundary_[keep] =
+      std::max(0.0, clusterBoundary_[a] + clusterBoundary_[b] - 2.0 * merged.sharedLength);
+  stats_[keep] = std::move(unionStats);
+  clusterType_[keep] = step.type;
+  clusterError_[keep] = evaluation.choice.fit.errorSum;
+  for (uint32_t f = firstFace_[gone]; f != kNone; f = nextFace_[f]) clusterOfFace_[f] = keep;
+  nextFace_[lastFace_[keep]] = firstFace_[gone];
+  lastFace_[keep] = lastFace_[gone];
+
+  merged.alive = false;
+  detachPair(keep, pairIndex);
+  for (uint32_t p : pairsOfCluster_[keep]) scratchPairOf_[pairs_[p].other(keep)] = p;
+  for (uint32_t p : pairsOfCluster_[gone]) {
+    if (p == pairIndex) continue;
+    ClusterPair& moving = pairs_[p];
+    const uint32_t neighbour = moving.other(gone);
+    const uint32_t existing = scratchPairOf_[neighbour];
+    if (existing != kNone) {
+      ClusterPair& target = pairs_[existing];
+      target.sharedEdges.insert(target.sharedEdges.end(), moving.sharedEdges.begin(),
+                                moving.sharedEdges.end());
+      target.sharedLength += moving.sharedLength;
+      moving.alive = false;
+      moving.sharedEdges = {};
+      detachPair(neighbour, p);
+    } else {
+      if (moving.a == gone)
+        moving.a = keep;
+      else
+        moving.b = keep;
+      pairsOfCluster_[keep].push_back(p);
+      scratchPairOf_[neighbour] = p;
+    }
+  }
+  pairsOfCluster_[gone] = {};
+  stats_[gone] = ClusterStats{};
+  for (uint32_t p : pairsOfCluster_[keep]) {
+    scratchPairOf_[pairs_[p].other(keep)] = kNone;
+    push(p);
+  }
+}
+
+Expected<MergeTree> HierarchicalClustering::run(const ProgressCallback& progress) {
+  MergeTree tree;
+  tree.faceCount = static_cast<uint32_t>(mesh_.faceCount());
+  tree.componentCount = mesh_.componentCount;
+  if (progress && !progress(0.0)) return Error{ErrorCode::kCancelled, "segmentation cancelled"};
+  initialise();
+  const uint32_t expectedMerges =
+      tree.faceCount > tree.componentCount ? tree.faceCount - tree.componentCount : 1;
+  const uint32_t reportEvery = std::max<uint32_t>(1, expectedMerges / 100);
+  tree.steps.reserve(expectedMerges);
+  while (!queue_.empty()) {
+    const QueueEntry entry = queue_.top();
+    queue_.pop();
+    const ClusterPair& pair = pairs_[entry.pair];
+    if (!pair.alive || pair.version != entry.version) continue;
+    const MergeEvaluation evaluation = evaluate(pair);
+    merge(entry.pair, evaluation, tree);
+    if (progress && tree.steps.size() % reportEvery == 0 &&
+        !progress(std::min(1.0, static_cast<double>(tree.steps.size()) / expectedMerges)))
+      return Error{ErrorCode::kCancelled, "segmentation cancelled"};
+  }
+  return tree;
+}
+
+}  // namespace
+
+Expected<MergeTree> buildMergeTree(const Mesh& mesh, const ClusteringOptions& options,
+                                   const ProgressCallback& progress) {
+  HierarchicalClustering clustering(mesh, options);
+  return clustering.run(progress);
+}
+
+}  // namespace primseg

@@ -1,0 +1,18 @@
+// Final nonlinear least-squares refit of an output primitive on true point-to-surface
+// distances (Levenberg–Marquardt with Eigen), after the moment-based fit of the clustering.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "primseg/primitive.h"
+
+namespace primseg {
+
+/// Returns the primitive minimising Σ dist(p, P)² over `points`, starting from `initial`;
+/// returns `initial` unchanged when the refit does not lower the error. Points and primitive
+/// share one frame (the caller uses the unit-diagonal frame for conditioning).
+Primitive refitPrimitive(const Primitive& initial, const std::vector<Eigen::Vector3d>& points);
+
+}  // namespace primseg
