@@ -159,7 +159,7 @@ const means = {
 table.push([
   `**mean** (${rows.length} meshes)`, '', '', fmt(means.miouOracle), fmt(means.typeSegs),
   fmt(means.typeArea), fmt(means.miouAuto),
-  `mean |dev| ${fmt(means.countError === null ? null : 100 * means.countError, 0)} %, ${within20}/${rows.length} within ±20 %`,
+  `mean deviation ${fmt(means.countError === null ? null : 100 * means.countError, 0)} %, ${within20}/${rows.length} within ±20 %`,
   fmt(means.bd, 2), fmtSci(means.rms), fmtSci(means.max),
   `${fmt(means.secondsOracle, 2)}, ${fmt(means.secondsAuto, 2)}`,
 ]);
@@ -199,7 +199,8 @@ if (write) {
   let commit = '';
   const git = spawnSync('git', ['-C', repo, 'rev-parse', '--short', 'HEAD'], { encoding: 'utf8' });
   if (git.status === 0) commit = git.stdout.trim();
-  const command = ['bench/quality', ...ownArgs.filter((a) => a !== '--write'),
+  const command = [...(process.env.PRIMSEG_BIN ? [`PRIMSEG_BIN=${path.relative(repo, binary)}`] : []),
+    'bench/quality', ...ownArgs.filter((a) => a !== '--write'),
     ...(extraEvalArgs.length ? ['--', ...extraEvalArgs] : [])].join(' ');
   const section = [
     '## Quality',
