@@ -27,12 +27,13 @@ class ConeFitter final : public PrimitiveFitter {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> centredEigen(
         normalSecond - meanNormal * meanNormal.transpose());
     if (centredEigen.eigenvalues()[1] < fit_limits::kMinNormalSpread) return result;
+    if (centredEigen.eigenvalues()[0] > fit_limits::kMaxNormalDeviation) return result;
     Eigen::Vector3d axis = centredEigen.eigenvectors().col(0).normalized();
 
     // Tangent planes meet at the apex; a near-singular system means parallel-ish planes
     // (a cylinder) and no apex.
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> secondEigen(normalSecond);
-    if (secondEigen.eigenvalues()[0] < fit_limits::kMinNormalSpread) return result;
+    if (secondEigen.eigenvalues()[0] < fit_limits::kMinApexConditioning) return result;
     const Eigen::Vector3d apex = nm.n2.ldlt().solve(nm.tangentOffset);
     if (!apex.allFinite()) return result;
     const Eigen::Vector3d mean = m.s1 / m.s0;

@@ -23,6 +23,8 @@ class CylinderFitter final : public PrimitiveFitter {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> normalEigen(nm.n2 / nm.area);
     // Normals must turn around the axis, or the cluster is flat (a plane's job).
     if (normalEigen.eigenvalues()[1] < fit_limits::kMinNormalSpread) return result;
+    // ... and be orthogonal to it: a cone's normals are not.
+    if (normalEigen.eigenvalues()[0] > fit_limits::kMaxNormalDeviation) return result;
     const Eigen::Vector3d axis = normalEigen.eigenvectors().col(0).normalized();
     const Eigen::Vector3d u = axis.unitOrthogonal();
     const Eigen::Vector3d v = axis.cross(u);

@@ -42,6 +42,15 @@ constexpr double kMaxRadius = 1.0;
 /// Minimal spread of face normals (eigenvalue of the area-weighted normal covariance, ~ the
 /// squared angular spread) before a curved type may claim a cluster.
 constexpr double kMinNormalSpread = 1e-4;
+/// The largest normal deviation a curved type accepts: mean sin² of the angle between the face
+/// normals and the surface's own normal direction constraint (normals orthogonal to a cylinder's
+/// axis; at a constant angle to a cone's axis). sin²(12°): well above tessellation and scan
+/// noise, well below the 45° of a chamfer that a cylinder would otherwise swallow.
+constexpr double kMaxNormalDeviation = 0.043;
+/// Smallest eigenvalue of the normal second moment for the tangent planes to meet in a
+/// well-defined apex (a short arc of a cone has nearly coplanar normals, so this is far below
+/// the spread needed to claim curvature).
+constexpr double kMinApexConditioning = 1e-7;
 /// A cone apex further than this from the cluster is a cylinder in disguise.
 constexpr double kMaxApexDistance = 2.0;
 /// Cone half-angles outside [min, max] are cylinders (near 0) or planes (near 90 degrees).
