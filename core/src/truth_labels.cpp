@@ -49,8 +49,11 @@ class YamlSubsetParser {
     if (lines_.empty()) return fail(1, "no YAML content");
     root.line = lines_[0].number;
     if (!parseNodeAt(root)) return *error_;
-    if (pos_ < lines_.size())
+    if (pos_ < lines_.size()) {
+      if (root.kind == YamlNode::Kind::kScalar)
+        return fail(root.line, "expected 'key: value' (not a YAML label file?)");
       return fail(lines_[pos_].number, "unexpected content (bad indentation?)");
+    }
     return root;
   }
 

@@ -620,6 +620,8 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"garbage after list", "surfaces:\n- type: Plane\n  face_indices: [0] x\n",
                       "unexpected text"},
         MalformedCase{"empty", "# only a comment\n", "no YAML content"},
+        MalformedCase{"a mesh file", "# obj\nv 0 0 0\nv 1 0 0\nf 1 2 3\n",
+                      ":2: expected 'key: value' (not a YAML label file?)"},
         MalformedCase{"deep flow nesting",
                       "surfaces: " + std::string(100000, '[') + std::string(100000, ']') + "\n",
                       ":1: nesting deeper than"},
