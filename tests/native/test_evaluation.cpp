@@ -1,6 +1,7 @@
 // Evaluation against ground truth: the YAML reader, same-surface merging, the Hungarian
 // assignment and the metrics, on hand-built inputs whose answers are known.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -738,6 +740,135 @@ TEST(TruthYaml, ReadsEveryRealLabelFile) {
     ++checked;
   }
   if (checked == 0) GTEST_SKIP() << "shared data not found at " << dataDir;
+}
+
+// ---- primseg eval (the CLI command over these functions) ----------------------------------------
+
+namespace {
+
+struct EvalRun {
+  int exitCode = -1;  // -1: killed by a signal
+  std::string out;
+  std::string err;
+};
+
+std::string quoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+EvalRun runEval(const std::vector<std::string>& arguments) {
+  const std::string base = ::testing::TempDir() + "primseg_eval_" + std::to_string(getpid());
+  std::string command = quoted(PRIMSEG_CLI_PATH) + " eval";
+  for (const std::string& argument : arguments) command += " " + quoted(argument);
+  command += " >" + quoted(base + ".out") + " 2>" + quoted(base + ".err") + " </dev/null";
+  const int status = std::system(command.c_str());
+  EvalRun run;
+  if (status != -1 && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
+  run.out = slurp(base + ".out");
+  run.err = slurp(base + ".err");
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
+  return run;
+}
+
+size_t lineCount(const std::string& text) {
+  return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+class EvalCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = ::testing::TempDir() + "primseg_evalcmd_" + std::to_string(getpid()) + "_";
+    // A unit cube, two triangles per side, sides in the order -x +x -y +y -z +z.
+    meshPath_ = directory_ + "cube.obj";
+    std::ofstream obj(meshPath_);
+    obj << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+           "f 1 5 8\nf 1 8 4\nf 2 3 7\nf 2 7 6\nf 1 2 6\nf 1 6 5\nf 4 8 7\nf 4 7 3\n"
+           "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\n";
+    written_.push_back(meshPath_);
+    std::string truth = "surfaces:\n";
+    for (int side = 0; side < 6; ++side)
+      truth += "- type: Plane\n  face_indices: [" + std::to_string(2 * side) + ", " +
+               std::to_string(2 * side + 1) + "]\n";
+    truthPath_ = writeTruth("cube.yml", truth);
+  }
+  void TearDown() override {
+    for (const std::string& path : written_) std::remove(path.c_str());
+  }
+  std::string writeTruth(const std::string& name, const std::string& text) {
+    const std::string path = directory_ + name;
+    std::ofstream(path) << text;
+    written_.push_back(path);
+    return path;
+  }
+
+  std::string directory_, meshPath_, truthPath_;
+  std::vector<std::string> written_;
+};
+
+}  // namespace
+
+TEST_F(EvalCommand, OracleOnACubePrintsAJsonLineAndATable) {
+  const std::string jsonPath = directory_ + "report.json";
+  written_.push_back(jsonPath);
+  const EvalRun run = runEval({meshPath_, "--truth", truthPath_, "--oracle", "--json", jsonPath});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(run.err.empty()) << run.err;
+  const std::string firstLine = run.out.substr(0, run.out.find('\n'));
+  ASSERT_FALSE(firstLine.empty());
+  EXPECT_EQ(firstLine.front(), '{');
+  EXPECT_EQ(firstLine.back(), '}');
+  for (const char* key : {"\"truth_segments\":6", "\"requested_clusters\":6", "\"clusters\":6",
+                          "\"mode\":\"oracle\"", "\"seg_miou\":1,", "\"type_acc_segments\":1,",
+                          "\"type_acc_area\":1,", "\"bd_rate\":", "\"seconds\":"})
+    EXPECT_NE(firstLine.find(key), std::string::npos) << key << " in " << firstLine;
+  EXPECT_NE(run.out.find("seg mIoU"), std::string::npos);  // the table follows
+  const std::string report = slurp(jsonPath);
+  EXPECT_NE(report.find("\"matches\":[{\"segment\":0"), std::string::npos) << report;
+}
+
+TEST_F(EvalCommand, UsageErrorsExitTwoWithOneLine) {
+  for (const std::vector<std::string>& arguments : std::vector<std::vector<std::string>>{
+           {},
+           {meshPath_},
+           {meshPath_, "--truth"},
+           {meshPath_, "--truth", truthPath_, "--oracle", "--clusters", "3"},
+           {meshPath_, "--truth", truthPath_, "--clusters", "0"},
+           {meshPath_, "--truth", truthPath_, "--types", "torus"},
+           {meshPath_, "--truth", truthPath_, "--bogus"},
+           {meshPath_, meshPath_, "--truth", truthPath_}}) {
+    const EvalRun run = runEval(arguments);
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+  }
+}
+
+TEST_F(EvalCommand, BadInputExitsOneNamingTheFile) {
+  const std::string outOfRange =
+      writeTruth("range.yml", "surfaces:\n- type: Plane\n  face_indices: [0, 12]\n");
+  const std::string missing = directory_ + "missing.yml";
+  for (const auto& [arguments, mentioned] :
+       std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{meshPath_, "--truth", outOfRange}, outOfRange + ":3: face index 12 is out of range"},
+           {{meshPath_, "--truth", missing}, missing},
+           {{meshPath_, "--truth", meshPath_}, meshPath_ + ":1:"},
+           {{directory_ + "nope.obj", "--truth", truthPath_}, directory_ + "nope.obj"}}) {
+    const EvalRun run = runEval(arguments);
+    EXPECT_EQ(run.exitCode, 1) << run.err;
+    EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+    EXPECT_NE(run.err.find(mentioned), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+  }
 }
 
 }  // namespace primseg
