@@ -52,38 +52,45 @@ uint64_t hashPosition(const Eigen::Vector3d& p) {
 }
 
 /// Merges exactly identical positions among the used ones, in order of first appearance.
-/// Returns the new index of every position (kNone for unused ones).
+/// Returns the new index of every position (kNone for unused ones). The hash table holds the
+/// distinct vertices only and grows with them: an STL soup has six times more positions than
+/// distinct vertices, and untouched table memory is not free.
 std::vector<uint32_t> weldExact(const std::vector<Eigen::Vector3d>& positions,
                                 const std::vector<uint8_t>& used,
                                 std::vector<Eigen::Vector3d>* vertices) {
-  size_t usedCount = 0;
-  for (const uint8_t u : used) usedCount += u;
-  size_t capacity = 16;
-  while (capacity < 2 * usedCount) capacity *= 2;
-  const size_t mask = capacity - 1;
-  std::vector<uint32_t> table(capacity, kNone);  // open addressing, linear probing
+  std::vector<uint32_t> table(1024, kNone);  // open addressing, linear probing, load <= 1/2
+  size_t mask = table.size() - 1;
   std::vector<uint32_t> newIndex(positions.size(), kNone);
   vertices->clear();
-  vertices->reserve(usedCount);
+  vertices->reserve(positions.size());  // address space only; pages are touched as filled
   for (size_t i = 0; i < positions.size(); ++i) {
     if (!used[i]) continue;
     const Eigen::Vector3d p = withoutNegativeZero(positions[i]);
     size_t slot = hashPosition(p) & mask;
     for (;;) {
       const uint32_t candidate = table[slot];
-      if (candidate == kNone) {
-        table[slot] = static_cast<uint32_t>(vertices->size());
-        newIndex[i] = table[slot];
-        vertices->push_back(p);
-        break;
-      }
-      if ((*vertices)[candidate] == p) {
-        newIndex[i] = candidate;
-        break;
-      }
+      if (candidate == kNone) break;
+      if ((*vertices)[candidate] == p) break;
       slot = (slot + 1) & mask;
     }
+    if (table[slot] != kNone) {
+      newIndex[i] = table[slot];
+      continue;
+    }
+    newIndex[i] = static_cast<uint32_t>(vertices->size());
+    table[slot] = newIndex[i];
+    vertices->push_back(p);
+    if (2 * vertices->size() > table.size()) {
+      table.assign(2 * table.size(), kNone);
+      mask = table.size() - 1;
+      for (uint32_t v = 0; v < vertices->size(); ++v) {
+        size_t rehashed = hashPosition((*vertices)[v]) & mask;
+        while (table[rehashed] != kNone) rehashed = (rehashed + 1) & mask;
+        table[rehashed] = v;
+      }
+    }
   }
+  vertices->shrink_to_fit();  // the wasm heap would keep the reserve for good
   return newIndex;
 }
 
@@ -195,20 +202,23 @@ void computeFaceGeometry(Mesh* mesh, const std::vector<uint8_t>& collapsed) {
   }
 }
 
-/// Faces with the same three vertices (in any order or winding) as an earlier face.
-size_t countDuplicateFaces(const std::vector<Triangle>& faces) {
-  std::vector<std::array<uint32_t, 4>> keys(faces.size());
-  for (size_t f = 0; f < faces.size(); ++f) {
-    Triangle sorted = faces[f];
-    std::sort(sorted.begin(), sorted.end());
-    keys[f] = {sorted[0], sorted[1], sorted[2], static_cast<uint32_t>(f)};
-  }
-  std::sort(keys.begin(), keys.end());
+/// Faces with the same three vertices (in any order or winding) as an earlier face. Such a face
+/// shares its first edge with the earlier one, so only that edge's few faces need comparing.
+size_t countDuplicateFaces(const Mesh& mesh) {
   size_t duplicates = 0;
-  for (size_t i = 1; i < keys.size(); ++i) {
-    if (keys[i][0] == keys[i - 1][0] && keys[i][1] == keys[i - 1][1] &&
-        keys[i][2] == keys[i - 1][2]) {
-      ++duplicates;
+  for (size_t f = 0; f < mesh.faces.size(); ++f) {
+    Triangle sorted = mesh.faces[f];
+    std::sort(sorted.begin(), sorted.end());
+    const uint32_t e = mesh.faceEdges[f][0];
+    for (uint32_t i = mesh.edgeFaceOffsets[e]; i < mesh.edgeFaceOffsets[e + 1]; ++i) {
+      const uint32_t g = mesh.edgeFaceList[i];
+      if (g >= f) break;  // the list is ascending: only earlier faces count
+      Triangle other = mesh.faces[g];
+      std::sort(other.begin(), other.end());
+      if (other == sorted) {
+        ++duplicates;
+        break;
+      }
     }
   }
   return duplicates;
@@ -429,8 +439,8 @@ Expected<Mesh> buildMesh(const TriangleSoup& soup, const WeldOptions& options,
     return Error{ErrorCode::kNoFaces, name + ": all " + std::to_string(mesh.faces.size()) +
                                           " faces are degenerate (zero area)"};
   }
-  mesh.repairs.duplicateFaces = countDuplicateFaces(mesh.faces);
   buildEdgeTable(&mesh);
+  mesh.repairs.duplicateFaces = countDuplicateFaces(mesh);
   const std::vector<uint32_t> properFaces = countProperFacesPerEdge(mesh, collapsed);
   for (size_t e = 0; e < properFaces.size(); ++e) {
     if (mesh.edgeVertices[e][0] == mesh.edgeVertices[e][1]) continue;  // from collapsed faces

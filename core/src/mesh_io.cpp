@@ -1,5 +1,7 @@
 // Entry points of mesh input: format from the file name, file checks, dispatch to one reader.
 #include <cstdio>
+#include <memory>
+#include <new>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -84,14 +86,22 @@ Expected<TriangleSoup> readMeshFile(const std::string& path) {
   if (file == nullptr) {
     return Error{ErrorCode::kFileNotFound, path + ": cannot be opened for reading"};
   }
-  std::vector<uint8_t> bytes(static_cast<size_t>(status.st_size));
-  const size_t readCount = std::fread(bytes.data(), 1, bytes.size(), file);
-  std::fclose(file);
-  if (readCount != bytes.size()) {
-    return Error{ErrorCode::kTruncated, path + ": could read only " + std::to_string(readCount) +
-                                            " of " + std::to_string(bytes.size()) + " bytes"};
+  // Not a std::vector: zero-filling a buffer that fread overwrites costs noticeable time on
+  // files of hundreds of megabytes.
+  const size_t size = static_cast<size_t>(status.st_size);
+  std::unique_ptr<uint8_t[]> bytes(new (std::nothrow) uint8_t[size]);
+  if (!bytes) {
+    std::fclose(file);
+    return Error{ErrorCode::kInvalidOption,
+                 path + ": not enough memory to read " + std::to_string(size) + " bytes"};
   }
-  return readMeshBytes(bytes.data(), bytes.size(), format.value(), path);
+  const size_t readCount = std::fread(bytes.get(), 1, size, file);
+  std::fclose(file);
+  if (readCount != size) {
+    return Error{ErrorCode::kTruncated, path + ": could read only " + std::to_string(readCount) +
+                                            " of " + std::to_string(size) + " bytes"};
+  }
+  return readMeshBytes(bytes.get(), size, format.value(), path);
 }
 
 }  // namespace primseg
