@@ -13,3 +13,4 @@ target_compile_definitions(primseg_tests PRIVATE
   PRIMSEG_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   PRIMSEG_CLI_PATH="$<TARGET_FILE:primseg>")
 gtest_discover_tests(primseg_tests DISCOVERY_TIMEOUT 60)
+add_dependencies(primseg_tests primseg)

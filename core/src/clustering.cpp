@@ -183,9 +183,8 @@ MergeEvaluation HierarchicalClustering::evaluate(const ClusterPair& pair) const 
   result.choice = choosePrimitive(unionStats, a, b, options_.allowedTypes);
   if (!result.choice.valid) return result;
   result.valid = true;
-  double increase = result.choice.fit.errorSum - a.errorSum - b.errorSum;
-  if (increase < kZeroIncreasePerArea * unionStats.area()) increase = 0.0;
-  const double weightedIncrease = result.choice.alpha * increase;  // E_pri (eq. 2)
+  const double weightedIncrease =
+      result.choice.alpha * fitIncrease(result.choice.fit.errorSum, a, b);  // E_pri (eq. 2)
   result.smoothness = options_.boundarySmoothness ? smoothnessChange(pair) : 0.0;
   result.cost = options_.boundarySmoothness ? mergeCost(weightedIncrease, result.smoothness)
                                             : weightedIncrease;

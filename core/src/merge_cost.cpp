@@ -37,6 +37,14 @@ PrimitiveChoice choosePrimitive(const ClusterStats& unionStats, const ClusterSum
   return best;
 }
 
+double fitIncrease(double unionErrorSum, const ClusterSummary& a, const ClusterSummary& b) {
+  const double increase = unionErrorSum - a.errorSum - b.errorSum;
+  const double unionArea = a.area + b.area;
+  if (!(increase > kZeroIncreasePerArea * unionArea)) return 0.0;
+  const double smallerArea = std::min(a.area, b.area);
+  return smallerArea > 0.0 ? increase / std::sqrt(smallerArea) : 0.0;
+}
+
 double mergeCost(double weightedFitIncrease, double smoothness) {
   constexpr double kFourPi = 4.0 * 3.14159265358979323846;
   const double beta = weightedFitIncrease / kFourPi;  // eq. 8

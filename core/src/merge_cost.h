@@ -33,14 +33,20 @@ bool fidelityForbids(const ClusterSummary& a, const ClusterSummary& b, Primitive
 PrimitiveChoice choosePrimitive(const ClusterStats& unionStats, const ClusterSummary& a,
                                 const ClusterSummary& b, PrimitiveTypeMask allowedTypes);
 
+/// The fitting term of a merge before alpha: how much worse the union's primitive explains the
+/// two clusters than their own primitives did, per unit area of the smaller one (see mergeCost).
+double fitIncrease(double unionErrorSum, const ClusterSummary& a, const ClusterSummary& b);
+
 /// eq. 1 with beta = E_pri/(4 pi) (eq. 8): E = E_pri + beta·E_smth.
 ///
 /// E_pri here is alpha times the *increase* of the integrated squared error caused by the
-/// merge (E_fit(i∪j)·A(i∪j) - E_fit(i)·A(i) - E_fit(j)·A(j)) rather than the union's mean
-/// error: with the mean, a small badly fitting patch is absorbed almost for free by a large
-/// cluster (its error is diluted by the large area), which is exactly how fillets leak into
-/// planes. The increase is zero for two pieces of one exact surface and grows with the misfit
-/// area, so CAD surfaces are completed before any boundary is crossed.
+/// merge (E_fit(i∪j)·A(i∪j) - E_fit(i)·A(i) - E_fit(j)·A(j)), divided by the smaller area,
+/// rather than the union's mean error. With the mean, a small badly fitting patch is absorbed
+/// almost for free by a large cluster (its error is diluted by the large area), which is how
+/// fillets leak into planes; with the raw increase, small features (a boss, a small hole) are
+/// cheap to erase just for being small. The increase per smaller area is the mean squared
+/// misfit forced on the smaller part: zero for two pieces of one exact surface, so CAD surfaces
+/// are completed before any boundary is crossed, and independent of feature size after that.
 double mergeCost(double weightedFitIncrease, double smoothness);
 
 /// Increases below this (relative mean square, i.e. an RMS change under 1e-6 of the diagonal)
