@@ -5,12 +5,8 @@
 
 #include "command_line.h"
 #include "commands.h"
-#include "exit_codes.h"
-
-#if __has_include("eval_command.h")
 #include "eval_command.h"
-#define PRIMSEG_HAS_EVAL_COMMAND 1
-#endif
+#include "exit_codes.h"
 
 int main(int argc, char** argv) {
   using namespace primseg::cli;
@@ -31,14 +27,7 @@ int main(int argc, char** argv) {
   }
   if (command == "segment") return runSegmentCommand(arguments);
   if (command == "info") return runInfoCommand(arguments);
-  if (command == "eval") {
-#ifdef PRIMSEG_HAS_EVAL_COMMAND
-    return runEvalCommand(argc - 1, argv + 1);
-#else
-    printError("the eval command is not part of this build");
-    return kExitUsage;
-#endif
-  }
+  if (command == "eval") return runEvalCommand(argc - 1, argv + 1);  // argv[0] = "eval"
   printUsageError("", "unknown command '" + command + "' (segment, info or eval)");
   return kExitUsage;
 }
