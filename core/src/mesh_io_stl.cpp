@@ -203,9 +203,12 @@ Expected<TriangleSoup> readStl(const uint8_t* bytes, size_t size, const std::str
   const bool solid = startsWithSolid(bytes, size);
   if (solid && looksLikeText(bytes, size)) return AsciiStlReader(bytes, size, name).read();
 
-  const std::string notAscii =
-      solid ? " (it starts with 'solid' but is not ASCII text either)"
-            : " (and it does not start with 'solid', so it is not ASCII STL either)";
+  std::string notAscii;
+  if (solid) {
+    notAscii = " (it starts with 'solid' but is not ASCII text either)";
+  } else if (looksLikeText(bytes, size)) {
+    notAscii = " (it looks like text but does not start with 'solid', so it is no ASCII STL)";
+  }
   if (!hasHeader) {
     return lineError(ErrorCode::kTruncated, name, 0,
                      "truncated STL: " + std::to_string(size) +
