@@ -21,11 +21,11 @@ constexpr double kMinCrossingRms = 1e-3;
 uint32_t automaticClusterCount(const MergeTree& tree) {
   const size_t steps = tree.steps.size();
   if (steps == 0) return tree.faceCount;
-  // Only cuts leaving on average three or more faces per cluster are candidates: the first
+  // Only cuts leaving on average two or more faces per cluster are candidates: the first
   // merges of single triangles are not the structure of the part.
-  const size_t firstCandidate = std::min<size_t>(steps, tree.faceCount - tree.faceCount / 3);
+  const size_t firstCandidate = std::min<size_t>(steps, tree.faceCount - tree.faceCount / 2);
 
-  // The same-surface level: merges in the middle third of the run join pieces of one surface,
+  // The same-surface level: merges in the second quarter of the run join pieces of one surface,
   // so their RMS is the tessellation (or noise) level of this mesh.
   std::vector<float> middleRms;
   for (size_t i = firstCandidate / 2; i < firstCandidate; ++i)
