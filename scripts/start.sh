@@ -1,20 +1,20 @@
 #!/usr/bin/env bash
-# `npm start`: set everything up and run the main job.
-# For now the main job is the native CLI on the bundled sample; the browser issue replaces the
-# last section with: build the wasm module, then serve the web app and print its URL.
+# `npm start`: set everything up, build, and serve the web app on localhost with a sample
+# model segmented as soon as the page opens.
+#   1. scripts/setup.sh         system packages and node_modules (only what is missing)
+#   2. scripts/build-native.sh  the native CLI (build/primseg), for shell use next to the page
+#   3. scripts/build-web.sh     the wasm module, the web app and the embeddable viewer library
+#   4. vite preview             serves web/dist/app on 127.0.0.1:$PRIMSEG_PORT (default 4173)
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-build_dir="${PRIMSEG_BUILD_DIR:-build}"
+port="${PRIMSEG_PORT:-4173}"
 
-# 1. Setup (system packages, node_modules) -- only what is missing.
 bash scripts/setup.sh
-
-# 2. Native build.
 bash scripts/build-native.sh
+bash scripts/build-web.sh
 
-# 3. Main job: segment the bundled sample and write its results next to the build.
-sample="samples/joint.off"
-"$build_dir/primseg" segment "$sample" --json "$build_dir/joint.json" --ply "$build_dir/joint.ply"
-printf '\nOpen %s in MeshLab/Blender to see the clusters; %s holds the full result.\n' \
-  "$build_dir/joint.ply" "$build_dir/joint.json"
+printf '\nprimseg web app: open http://localhost:%s/ (a sample is segmented on load;\n' "$port"
+printf 'drop your own STL/OBJ/OFF file onto the page). Embedding demo: http://localhost:%s/embed.html\n' "$port"
+printf 'Press Ctrl+C to stop the server.\n\n'
+exec node_modules/.bin/vite preview --config web/vite.config.js --host 127.0.0.1 --port "$port" --strictPort

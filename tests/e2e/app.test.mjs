@@ -112,6 +112,21 @@ test('clicking a cluster in the list selects it', async () => {
   assert.equal(await page.locator('[data-testid=cluster-list] tbody tr.selected').count(), 0);
 });
 
+test('clicking on the mesh selects the cluster under the pointer', async () => {
+  const box = await page.locator('canvas.primseg-canvas').boundingBox();
+  // Try a few points around the centre until one hits the mesh.
+  let selected = null;
+  for (const [fx, fy] of [[0.5, 0.5], [0.45, 0.55], [0.55, 0.45], [0.5, 0.4], [0.4, 0.5]]) {
+    await page.mouse.click(box.x + box.width * fx, box.y + box.height * fy);
+    selected = await page.evaluate(() => window.primsegViewer.selected);
+    if (selected !== null) break;
+  }
+  assert.notEqual(selected, null, 'no click on the canvas hit the mesh');
+  assert.equal(await page.locator('[data-testid=cluster-list] tbody tr.selected').getAttribute('data-cluster-id'), String(selected));
+  await page.locator('[data-testid=cluster-list] tbody tr.selected').click();
+  assert.equal(await page.evaluate(() => window.primsegViewer.selected), null);
+});
+
 test('the error view colours the mesh blue to red and shows a legend', async () => {
   const clusterStats = await canvasStatistics(page);
   await page.locator('[data-testid=view-error]').check();
@@ -195,6 +210,38 @@ test('a second file mid-run cancels the first; the cancel button stops a run', a
   await page.locator('[data-testid=segment-button]').click();
   await waitForReady(`${shown}:`);
   assert.ok((await clusterCount()) >= 2);
+});
+
+test('the embedding page shows <primseg-viewer> with the requested cluster count', async () => {
+  const embed = await browser.context.newPage();
+  embed.on('pageerror', (error) => pageErrors.push(`embed: ${error.message}`));
+  await embed.goto(`${server.url}embed.html`);
+  const count = await embed.evaluate(
+    () =>
+      new Promise((resolve) => {
+        const element = document.querySelector('primseg-viewer');
+        if (element.viewer && element.viewer.result) resolve(element.viewer.result.clusterCount);
+        element.addEventListener('primseg-result', (event) => resolve(event.detail.result.clusterCount));
+      }),
+  );
+  assert.equal(count, 12);
+  await embed.waitForTimeout(300);
+  const stats = await embed.evaluate(() => {
+    const canvas = document.querySelector('primseg-viewer').shadowRoot.querySelector('canvas');
+    const copy = document.createElement('canvas');
+    copy.width = 160;
+    copy.height = 80;
+    const context = copy.getContext('2d');
+    context.drawImage(canvas, 0, 0, copy.width, copy.height);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const colours = new Set();
+    for (let i = 0; i < data.length; i += 4) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+    return colours.size;
+  });
+  assert.ok(stats > 20, `the embedded canvas looks blank (${stats} colours)`);
+  fs.mkdirSync(screenshots, { recursive: true });
+  await embed.screenshot({ path: path.join(screenshots, '05-embed.png') });
+  await embed.close();
 });
 
 test('no uncaught errors on the page', () => {

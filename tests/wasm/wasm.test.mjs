@@ -11,7 +11,7 @@ import { loadWasm, repoRoot } from './load-module.mjs';
 
 const samplesDir = path.join(repoRoot, 'web', 'public', 'samples');
 const SAMPLES = ['cgal/joint.off', 'trimesh/featuretype.STL', 'cgal/fandisk.off'];
-const cli = process.env.PRIMSEG_CLI || path.join(repoRoot, 'build', 'primseg');
+const cli = process.env.PRIMSEG_CLI || path.join(repoRoot, process.env.PRIMSEG_BUILD_DIR || 'build', 'primseg');
 
 let primseg;
 let PrimsegError;

@@ -43,7 +43,7 @@ export class PrimsegViewerElement extends HTMLElement {
 
   connectedCallback() {
     if (this.viewer) return;
-    const wasmUrl = this.getAttribute('wasm-url') || new URL('./wasm/primseg_wasm.js', import.meta.url).href;
+    const wasmUrl = this.getAttribute('wasm-url') || new URL(/* @vite-ignore */ './wasm/primseg_wasm.js', import.meta.url).href;
     const stage = this.shadowRoot.querySelector('.stage');
     const status = this.shadowRoot.querySelector('.status');
     this.viewer = new PrimsegViewer(stage, { wasmUrl });
