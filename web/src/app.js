@@ -49,6 +49,11 @@ function currentOptions() {
 // ---- formatting ---------------------------------------------------------------------------
 
 const fmt = (x) => (Number.isFinite(x) ? (Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(2) : x.toPrecision(3)) : '–');
+// Distances below 1e-9 of the model's size are round-off of an exact fit: show them as 0.
+const fmtLength = (x) => {
+  const diagonal = viewer.model && viewer.model.mesh ? viewer.model.mesh.bboxDiagonal : 1;
+  return Number.isFinite(x) && Math.abs(x) < 1e-9 * diagonal ? '0' : fmt(x);
+};
 const fmtVec = (v) => (v ? `(${v.map((c) => fmt(c)).join(', ')})` : '');
 const degrees = (radians) => `${((radians * 180) / Math.PI).toFixed(2)}°`;
 
@@ -87,7 +92,7 @@ function renderClusterList(result) {
     const rgb = [0, 1, 2].map((k) => result.clusterColors[cluster.id * 3 + k]).join(',');
     row.innerHTML = `<td><span class="swatch" style="background: rgb(${rgb})"></span></td>
       <td>${cluster.id}</td><td class="type type-${cluster.type}">${cluster.type}</td>
-      <td>${cluster.faces}</td><td>${fmt(cluster.area)}</td><td>${fmt(cluster.rms)}</td>`;
+      <td>${cluster.faces}</td><td>${fmt(cluster.area)}</td><td>${fmtLength(cluster.rms)}</td>`;
     return row;
   });
   ui.rows.replaceChildren(...rows);
@@ -103,7 +108,7 @@ function renderSelection(clusterId) {
   }
   const cluster = result.clusters[clusterId];
   ui.selection.innerHTML = `<strong>#${cluster.id} ${cluster.type}</strong> — ${cluster.faces} faces, area ${fmt(cluster.area)}<br>
-    RMS ${fmt(cluster.rms)}, max ${fmt(cluster.maxError)}<br>${primitiveDescription(cluster.primitive)}`;
+    RMS ${fmtLength(cluster.rms)}, max ${fmtLength(cluster.maxError)}<br>${primitiveDescription(cluster.primitive)}`;
   const row = ui.rows.querySelector(`tr[data-cluster-id="${clusterId}"]`);
   if (row) row.scrollIntoView({ block: 'nearest' });
 }
@@ -182,7 +187,8 @@ viewer.addEventListener('error', (event) => {
   showError(event.detail.message);
   setState(viewer.result ? 'ready' : 'idle');
   document.body.dataset.lastError = event.detail.code;
-  ui.status.textContent = viewer.model ? `${viewer.model.fileName} is still shown.` : '';
+  const failed = event.detail.fileName ? `Could not open ${event.detail.fileName}. ` : '';
+  ui.status.textContent = viewer.model ? `${failed}${viewer.model.fileName} is still shown.` : failed;
 });
 
 viewer.addEventListener('cancelled', () => {

@@ -206,7 +206,10 @@ function sphereGeometry(primitive, vertexIds, positions) {
 
 function overlayMaterial(rgb) {
   return new THREE.MeshStandardMaterial({
-    color: new THREE.Color().setRGB(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255, THREE.SRGBColorSpace),
+    // Lighter than the cluster's own colour, so the fitted surface reads as a layer over the mesh.
+    color: new THREE.Color()
+      .setRGB(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255, THREE.SRGBColorSpace)
+      .lerp(new THREE.Color(1, 1, 1), 0.45),
     transparent: true,
     opacity: 0.38,
     side: THREE.DoubleSide,
