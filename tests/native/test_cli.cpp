@@ -318,9 +318,11 @@ TEST_F(CliTest, InfoOnACube) {
   EXPECT_TRUE(verticesLine) << result.out;
 }
 
-TEST_F(CliTest, SegmentACubeIntoSixPlanesWithJsonAndPly) {
+// At a fixed count the output files do not depend on the automatic stop rule.
+TEST_F(CliTest, SegmentACubeAtSixClustersWritesJsonAndPly) {
   writeFile("cube.obj", kCubeObj);
-  const CliResult result = run({"segment", "cube.obj", "--json", "cube.json", "--ply", "cube.ply"});
+  const CliResult result =
+      run({"segment", "cube.obj", "--clusters", "6", "--json", "cube.json", "--ply", "cube.ply"});
   ASSERT_TRUE(result.exited);
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_NE(result.out.find("6 clusters"), std::string::npos) << result.out;
@@ -343,7 +345,8 @@ TEST_F(CliTest, SegmentACubeIntoSixPlanesWithJsonAndPly) {
   EXPECT_EQ(json["input"]["vertices"].number, 8);
   EXPECT_EQ(json["input"]["components"].number, 1);
   EXPECT_NEAR(json["bbox_diagonal"].number, std::sqrt(3.0), 1e-6);
-  EXPECT_EQ(json["options"]["stop"].text, "automatic");
+  EXPECT_EQ(json["options"]["stop"].text, "cluster_count");
+  EXPECT_EQ(json["options"]["cluster_count"].number, 6);
 
   const JsonValue& labels = json["face_labels"];
   ASSERT_TRUE(labels.isArray());
@@ -374,6 +377,19 @@ TEST_F(CliTest, SegmentACubeIntoSixPlanesWithJsonAndPly) {
   ASSERT_NE(headerEnd, std::string::npos);
   EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   EXPECT_EQ(ply.size(), headerEnd + endHeader.size() + 8 * 12 + 12 * (1 + 12 + 3));
+}
+
+TEST_F(CliTest, AutomaticCountOnACubeIsSixPlanes) {
+  writeFile("cube.obj", kCubeObj);
+  const CliResult result = run({"segment", "cube.obj", "--json", "cube.json"});
+  ASSERT_TRUE(result.exited);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const std::optional<JsonValue> parsed = JsonReader::parse(readWholeFile(path("cube.json")));
+  ASSERT_TRUE(parsed);
+  EXPECT_EQ((*parsed)["options"]["stop"].text, "automatic");
+  const JsonValue& clusters = (*parsed)["clusters"];
+  ASSERT_EQ(clusters.items.size(), 6u) << result.out;
+  for (const JsonValue& cluster : clusters.items) EXPECT_EQ(cluster["type"].text, "plane");
 }
 
 TEST_F(CliTest, JsonToStdoutKeepsStdoutParseable) {
