@@ -3,8 +3,7 @@
 #   1. scripts/setup.sh         system packages and node_modules (only what is missing)
 #   2. scripts/build-native.sh  CLI, GoogleTest suite, benchmarks
 #   3. ctest                    native tests (tests needing ../shared/data skip when it is absent)
-#   4. npm run build:wasm       the Emscripten build                (when package.json defines it)
-#      npm run test:wasm        node tests of the wasm module       (when package.json defines it)
+#   4. npm run test:wasm        node tests of the wasm module       (when package.json defines it)
 #   5. npm run test:e2e         browser tests in Debian's Chromium  (when package.json defines it)
 set -euo pipefail
 
@@ -26,12 +25,7 @@ bash scripts/build-native.sh
 step "native tests"
 ctest --test-dir "$build_dir" --output-on-failure
 
-# A fresh clone has no wasm module yet: build it before its tests need it.
-if has_npm_script build:wasm; then
-  step "npm run build:wasm"
-  npm run build:wasm
-fi
-
+# Each npm test script builds what it needs first (the wasm module, the web app).
 for suite in test:wasm test:e2e; do
   if has_npm_script "$suite"; then
     step "npm run $suite"
