@@ -15,6 +15,18 @@ namespace {
 /// all points are still measured afterwards.
 constexpr size_t kMaxRefitPoints = 4000;
 
+/// A cone of small half-angle sharing the cylinder's axis and its radius at `cylinder.point`,
+/// opening towards `sign`·axis.
+Primitive coneAround(const Primitive& cylinder, double sign) {
+  constexpr double kStartHalfAngle = 5.0 * 3.14159265358979323846 / 180.0;
+  Primitive cone;
+  cone.type = PrimitiveType::kCone;
+  cone.axis = sign * cylinder.axis;
+  cone.halfAngle = kStartHalfAngle;
+  cone.point = cylinder.point - cone.axis * (cylinder.radius / std::tan(kStartHalfAngle));
+  return cone;
+}
+
 std::vector<std::vector<uint32_t>> verticesOfClusters(const Mesh& mesh,
                                                       const std::vector<uint32_t>& labels,
                                                       size_t clusterCount) {
@@ -35,6 +47,67 @@ std::vector<std::vector<uint32_t>> verticesOfClusters(const Mesh& mesh,
   return vertices;
 }
 
+/// Points whose refit decides the type: fewer than the final refit, it only has to rank.
+constexpr size_t kMaxTypeDecisionPoints = 600;
+/// Clusters fitting their recorded primitive this well (RMS relative to the diagonal) are
+/// exact; no other type can do better.
+constexpr double kExactRms = 1e-7;
+
+double sumOfSquares(const Primitive& primitive, const std::vector<Eigen::Vector3d>& points) {
+  double sum = 0.0;
+  for (const auto& p : points) {
+    const double d = distanceToPrimitive(primitive, p);
+    sum += d * d;
+  }
+  return sum;
+}
+
+/// The undesired cases of eq. 5, checked again after the refit moved the parameters.
+bool isDesired(const Primitive& p, const std::vector<Eigen::Vector3d>& points) {
+  switch (p.type) {
+    case PrimitiveType::kPlane:
+      return true;
+    case PrimitiveType::kCylinder:
+    case PrimitiveType::kSphere:
+      return std::isfinite(p.radius) && p.radius > 0.0 && p.radius <= fit_limits::kMaxRadius;
+    case PrimitiveType::kCone: {
+      if (!(p.halfAngle >= fit_limits::kMinConeHalfAngle &&
+            p.halfAngle <= fit_limits::kMaxConeHalfAngle))
+        return false;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& q : points) mean += q;
+      mean /= static_cast<double>(std::max<size_t>(1, points.size()));
+      return (mean - p.point).norm() <= fit_limits::kMaxApexDistance;
+    }
+  }
+  return false;
+}
+
+/// The type whose refit explains the points best, weighted by priority (alpha_pri of eq. 5),
+/// among the recorded primitive and the alternatives. The recorded one wins ties.
+Primitive decideType(const ClusterFits& fits, const std::vector<Eigen::Vector3d>& allPoints) {
+  std::vector<Eigen::Vector3d> points;
+  const size_t stride = std::max<size_t>(1, allPoints.size() / kMaxTypeDecisionPoints);
+  for (size_t i = 0; i < allPoints.size(); i += stride) points.push_back(allPoints[i]);
+  const auto priority = [](const Primitive& p) {
+    return primitiveFitters()[static_cast<int>(p.type)]->priority();
+  };
+  Primitive best = refitPrimitive(fits.recorded, points);
+  double bestScore = priority(best) * sumOfSquares(best, points);
+  const double count = static_cast<double>(std::max<size_t>(1, points.size()));
+  if (fits.alternatives.empty() || bestScore / count <= kExactRms * kExactRms) return best;
+  for (const Primitive& alternative : fits.alternatives) {
+    const Primitive candidate = refitPrimitive(alternative, points);
+    if (!isDesired(candidate, points)) continue;
+    const double score = priority(candidate) * sumOfSquares(candidate, points);
+    if (score < bestScore) {
+      best = candidate;
+      bestScore = score;
+    }
+  }
+  return best;
+}
+
 Primitive toModelFrame(Primitive p, const NormalizedFrame& frame) {
   p.point = frame.toModel(p.point);
   p.radius *= frame.diagonal;
@@ -45,10 +118,10 @@ Primitive toModelFrame(Primitive p, const NormalizedFrame& frame) {
 
 }  // namespace
 
-std::vector<Primitive> fitClusterPrimitives(const Mesh& mesh, const NormalizedFrame& frame,
-                                            const std::vector<uint32_t>& faceLabels,
-                                            const std::vector<PrimitiveType>& clusterTypes,
-                                            PrimitiveTypeMask allowedTypes) {
+std::vector<ClusterFits> fitClusterPrimitives(const Mesh& mesh, const NormalizedFrame& frame,
+                                              const std::vector<uint32_t>& faceLabels,
+                                              const std::vector<PrimitiveType>& clusterTypes,
+                                              PrimitiveTypeMask allowedTypes) {
   const size_t clusterCount = clusterTypes.size();
   std::vector<ClusterStats> stats(clusterCount);
   std::vector<bool> started(clusterCount, false);
@@ -62,7 +135,7 @@ std::vector<Primitive> fitClusterPrimitives(const Mesh& mesh, const NormalizedFr
       stats[c].absorb(face);
     }
   }
-  std::vector<Primitive> primitives(clusterCount);
+  std::vector<ClusterFits> fits(clusterCount);
   for (size_t c = 0; c < clusterCount; ++c) {
     PrimitiveFit fit = primitiveFitters()[static_cast<int>(clusterTypes[c])]->fit(stats[c]);
     if (!fit.valid) {
@@ -70,15 +143,27 @@ std::vector<Primitive> fitClusterPrimitives(const Mesh& mesh, const NormalizedFr
       PrimitiveChoice choice = choosePrimitive(stats[c], none, none, allowedTypes);
       fit = choice.valid ? choice.fit : planeFitter().fit(stats[c]);
     }
-    primitives[c] = fit.primitive;
+    fits[c].recorded = fit.primitive;
+    for (const PrimitiveFitter* fitter : primitiveFitters()) {
+      if (fitter->type() == fit.primitive.type || !(allowedTypes & typeBit(fitter->type())))
+        continue;
+      const PrimitiveFit alternative = fitter->fit(stats[c]);
+      if (alternative.valid) fits[c].alternatives.push_back(alternative.primitive);
+    }
+    // A cone over a narrow arc has nearly coplanar normals, so its moment fit is poorly
+    // conditioned; a slightly opened cylinder is a better start for the refit.
+    if ((allowedTypes & typeBit(PrimitiveType::kCone)) &&
+        fit.primitive.type == PrimitiveType::kCylinder)
+      for (double sign : {1.0, -1.0})
+        fits[c].alternatives.push_back(coneAround(fit.primitive, sign));
   }
-  return primitives;
+  return fits;
 }
 
 Segmentation finishSegmentation(const Mesh& mesh, const NormalizedFrame& frame,
                                 std::vector<uint32_t> faceLabels,
-                                const std::vector<Primitive>& normalizedPrimitives) {
-  const size_t clusterCount = normalizedPrimitives.size();
+                                const std::vector<ClusterFits>& fits) {
+  const size_t clusterCount = fits.size();
   Segmentation result;
   result.clusters.resize(clusterCount);
   const auto clusterVertices = verticesOfClusters(mesh, faceLabels, clusterCount);
@@ -90,7 +175,7 @@ Segmentation finishSegmentation(const Mesh& mesh, const NormalizedFrame& frame,
     const size_t stride = std::max<size_t>(1, vertexIds.size() / kMaxRefitPoints);
     for (size_t i = 0; i < vertexIds.size(); i += stride)
       points.push_back(frame.toNormalized(mesh.vertices[vertexIds[i]]));
-    Primitive primitive = refitPrimitive(normalizedPrimitives[c], points);
+    Primitive primitive = refitPrimitive(decideType(fits[c], points), points);
 
     Cluster& cluster = result.clusters[c];
     cluster.id = static_cast<uint32_t>(c);

@@ -10,17 +10,25 @@
 
 namespace primseg {
 
-/// Moment-based fit of each cluster with its recorded type (normalized frame). Falls back to
-/// the best allowed type when that type cannot fit the cluster as labelled.
-std::vector<Primitive> fitClusterPrimitives(const Mesh& mesh, const NormalizedFrame& frame,
-                                            const std::vector<uint32_t>& faceLabels,
-                                            const std::vector<PrimitiveType>& clusterTypes,
-                                            PrimitiveTypeMask allowedTypes);
+/// Moment-based fits of one final cluster (normalized frame): the primitive of the type the
+/// merge tree recorded for it, and the valid fits of the other allowed types.
+struct ClusterFits {
+  Primitive recorded;
+  std::vector<Primitive> alternatives;
+};
 
-/// Refits every primitive on its cluster's vertices, converts to model units and measures
-/// rms / max distance, per-vertex error, areas, axial extents and boundary length.
+/// Moment-based fit of each cluster with its recorded type (falling back to the best allowed
+/// type when that type cannot fit the cluster as labelled), plus the alternatives.
+std::vector<ClusterFits> fitClusterPrimitives(const Mesh& mesh, const NormalizedFrame& frame,
+                                              const std::vector<uint32_t>& faceLabels,
+                                              const std::vector<PrimitiveType>& clusterTypes,
+                                              PrimitiveTypeMask allowedTypes);
+
+/// Refits every primitive on its cluster's vertices (true distances), settles the type of each
+/// cluster on those distances, converts to model units and measures rms / max distance,
+/// per-vertex error, areas, axial extents and boundary length.
 Segmentation finishSegmentation(const Mesh& mesh, const NormalizedFrame& frame,
                                 std::vector<uint32_t> faceLabels,
-                                const std::vector<Primitive>& normalizedPrimitives);
+                                const std::vector<ClusterFits>& fits);
 
 }  // namespace primseg

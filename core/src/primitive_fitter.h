@@ -52,7 +52,7 @@ constexpr double kMaxNormalDeviation = 0.043;
 /// the spread needed to claim curvature).
 constexpr double kMinApexConditioning = 1e-7;
 /// A cone apex further than this from the cluster is a cylinder in disguise.
-constexpr double kMaxApexDistance = 2.0;
+constexpr double kMaxApexDistance = 10.0;
 /// Cone half-angles outside [min, max] are cylinders (near 0) or planes (near 90 degrees).
 constexpr double kMinConeHalfAngle = 3.0 * 3.14159265358979323846 / 180.0;
 constexpr double kMaxConeHalfAngle = 86.0 * 3.14159265358979323846 / 180.0;

@@ -46,14 +46,16 @@ Segmentation cutMergeTree(const Mesh& mesh, const MergeTree& tree, uint32_t clus
                           const SegmentOptions& options) {
   const NormalizedFrame frame = NormalizedFrame::ofMesh(mesh);
   TreeCut cut = cutTree(tree, clusterCount);
-  std::vector<Primitive> primitives =
+  std::vector<ClusterFits> fits =
       fitClusterPrimitives(mesh, frame, cut.faceLabels, cut.clusterTypes, options.allowedTypes);
   if (options.refineBoundaries) {
-    refineBoundaries(mesh, frame, primitives, cut.faceLabels);
-    primitives =
+    std::vector<Primitive> recorded;
+    for (const ClusterFits& f : fits) recorded.push_back(f.recorded);
+    refineBoundaries(mesh, frame, recorded, cut.faceLabels);
+    fits =
         fitClusterPrimitives(mesh, frame, cut.faceLabels, cut.clusterTypes, options.allowedTypes);
   }
-  return finishSegmentation(mesh, frame, std::move(cut.faceLabels), primitives);
+  return finishSegmentation(mesh, frame, std::move(cut.faceLabels), fits);
 }
 
 Expected<SegmentationRun> segmentMesh(const Mesh& mesh, const SegmentOptions& options,
