@@ -36,11 +36,17 @@ void refineBoundaries(const Mesh& mesh, const NormalizedFrame& frame,
   constexpr double kExactFit = 1e-14;  // misfits this small are float noise on exact data
   std::vector<uint32_t> clusterSize(primitives.size(), 0);
   for (uint32_t label : labels) ++clusterSize[label];
+  // A boundary clean-up, not a re-segmentation: no cluster gives away more than half of its
+  // faces (else a poorly fitting cluster dissolves into its neighbours and leaves a stray
+  // face or two behind as a "cluster").
+  std::vector<uint32_t> minimumSize(clusterSize.size());
+  for (size_t c = 0; c < clusterSize.size(); ++c)
+    minimumSize[c] = std::max<uint32_t>(1, clusterSize[c] / 2);
   for (int pass = 0; pass < kPasses; ++pass) {
     bool moved = false;
     for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
       const uint32_t own = labels[f];
-      if (clusterSize[own] <= 1 || mesh.faceIsDegenerate[f]) continue;
+      if (clusterSize[own] <= minimumSize[own] || mesh.faceIsDegenerate[f]) continue;
       double ownMisfit = -1.0, bestMisfit = 0.0;
       uint32_t best = own;
       for (uint32_t e : mesh.faceEdges[f])
