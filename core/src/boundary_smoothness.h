@@ -3,6 +3,7 @@
 // so the cost is O(shared boundary length), not O(cluster size).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -41,6 +42,51 @@ class BoundaryTurning {
     const auto b = (mesh_.vertices[ends[1]] - mesh_.vertices[v]).normalized();
     const double cosine = std::max(-1.0, std::min(1.0, a.dot(b)));
     return kPi - std::acos(cosine);
+  }
+
+  /// turningAt(v, A∪B) - turningAt(v, A) - turningAt(v, B) in one walk over the edges around
+  /// `v` (the per-vertex term of eq. 7 for merging A and B), with exactly the arithmetic of three
+  /// turningAt calls. `clusterOf(face)` gives a face's cluster; A and B are cluster ids.
+  template <class ClusterOf>
+  double mergeTurningChangeAt(uint32_t v, uint32_t a, uint32_t b,
+                              const ClusterOf& clusterOf) const {
+    // Sets: 0 = A∪B, 1 = A, 2 = B.
+    uint32_t ends[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+    int boundaryEdges[3] = {0, 0, 0};
+    for (uint32_t k = vertexEdgeOffsets_[v]; k < vertexEdgeOffsets_[v + 1]; ++k) {
+      const uint32_t e = vertexEdges_[k];
+      int inA = 0, inB = 0, total = 0;
+      for (uint32_t i = mesh_.edgeFaceOffsets[e]; i < mesh_.edgeFaceOffsets[e + 1]; ++i) {
+        const uint32_t c = clusterOf(mesh_.edgeFaceList[i]);
+        inA += c == a;
+        inB += c == b;
+        ++total;
+      }
+      const int inside[3] = {inA + inB, inA, inB};
+      for (int set = 0; set < 3; ++set) {
+        const int outside = total - inside[set];
+        if (inside[set] == 0 || (outside == 0 && inside[set] > 1)) continue;
+        if (boundaryEdges[set] < 2) {
+          const auto& ev = mesh_.edgeVertices[e];
+          ends[set][boundaryEdges[set]] = ev[0] == v ? ev[1] : ev[0];
+        }
+        ++boundaryEdges[set];
+      }
+    }
+    double turning[3];
+    for (int set = 0; set < 3; ++set) {
+      if (boundaryEdges[set] == 0) {
+        turning[set] = 0.0;
+      } else if (boundaryEdges[set] != 2) {
+        turning[set] = boundaryEdges[set] * kHalfPi;
+      } else {
+        const auto x = (mesh_.vertices[ends[set][0]] - mesh_.vertices[v]).normalized();
+        const auto y = (mesh_.vertices[ends[set][1]] - mesh_.vertices[v]).normalized();
+        const double cosine = std::max(-1.0, std::min(1.0, x.dot(y)));
+        turning[set] = kPi - std::acos(cosine);
+      }
+    }
+    return turning[0] - turning[1] - turning[2];
   }
 
  private:

@@ -24,6 +24,11 @@ struct ClusterPair {
   bool alive = true;
   double sharedLength = 0.0;  // relative to the bbox diagonal
   std::vector<uint32_t> sharedEdges;
+  // What the evaluation behind the queued entry of this `version` chose. Nothing that
+  // evaluation read changes while the version stands (any merge of a or b re-pushes the pair),
+  // so the merge reuses it instead of evaluating the pair a second time.
+  double unionErrorSum = 0.0;
+  PrimitiveType unionType = PrimitiveType::kPlane;
   uint32_t other(uint32_t c) const { return c == a ? b : a; }
 };
 
@@ -153,12 +158,7 @@ double HierarchicalClustering::smoothnessChange(const ClusterPair& pair) const {
   // eq. 7: Σθ(i∪j) - Σθ(i) - Σθ(j) over the vertices of the shared boundary (elsewhere the
   // boundaries are unchanged), plus Rate(B/D) of the union.
   const uint32_t a = pair.a, b = pair.b;
-  const auto inA = [&](uint32_t f) { return clusterOfFace_[f] == a; };
-  const auto inB = [&](uint32_t f) { return clusterOfFace_[f] == b; };
-  const auto inUnion = [&](uint32_t f) {
-    const uint32_t c = clusterOfFace_[f];
-    return c == a || c == b;
-  };
+  const auto clusterOf = [&](uint32_t f) { return clusterOfFace_[f]; };
   double change = 0.0;
   uint32_t visited[64];
   int visitedCount = 0;
@@ -168,8 +168,7 @@ double HierarchicalClustering::smoothnessChange(const ClusterPair& pair) const {
       for (int k = 0; k < visitedCount && !seen; ++k) seen = visited[k] == v;
       if (seen) continue;
       if (visitedCount < 64) visited[visitedCount++] = v;
-      change +=
-          turning_.turningAt(v, inUnion) - turning_.turningAt(v, inA) - turning_.turningAt(v, inB);
+      change += turning_.mergeTurningChangeAt(v, a, b, clusterOf);
     }
   }
   const double unionBoundary = clusterBoundary_[a] + clusterBoundary_[b] - 2.0 * pair.sharedLength;
@@ -196,6 +195,8 @@ void HierarchicalClustering::push(uint32_t pairIndex) {
   ++pair.version;
   const MergeEvaluation evaluation = evaluate(pair);
   if (!evaluation.valid) return;
+  pair.unionErrorSum = evaluation.choice.fit.errorSum;
+  pair.unionType = evaluation.choice.fit.primitive.type;
   queue_.push({evaluation.cost, evaluation.smoothness,
                stats_[pair.a].faceCount + stats_[pair.b].faceCount, std::min(pair.a, pair.b),
                std::max(pair.a, pair.b), pairIndex, pair.version});
@@ -290,7 +291,14 @@ Expected<MergeTree> HierarchicalClustering::run(const ProgressCallback& progress
     queue_.pop();
     const ClusterPair& pair = pairs_[entry.pair];
     if (!pair.alive || pair.version != entry.version) continue;
-    const MergeEvaluation evaluation = evaluate(pair);
+    MergeEvaluation evaluation;  // as evaluated when queued (see ClusterPair::unionErrorSum)
+    evaluation.valid = true;
+    evaluation.cost = entry.cost;
+    evaluation.smoothness = entry.smoothness;
+    evaluation.choice.valid = true;
+    evaluation.choice.fit.valid = true;
+    evaluation.choice.fit.errorSum = pair.unionErrorSum;
+    evaluation.choice.fit.primitive.type = pair.unionType;
     merge(entry.pair, evaluation, tree);
     if (progress && tree.steps.size() % reportEvery == 0 &&
         !progress(std::min(1.0, static_cast<double>(tree.steps.size()) / expectedMerges)))

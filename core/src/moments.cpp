@@ -5,49 +5,12 @@
 namespace primseg {
 namespace {
 
-// Index of a sorted multi-index among the symmetric-compressed entries.
-struct SymmetricIndex {
-  int order3[3][3][3];
-  int order4[3][3][3][3];
-  std::array<std::array<int, 3>, 10> entries3;
-  std::array<std::array<int, 4>, 15> entries4;
-
-  SymmetricIndex() {
-    int n = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = i; j < 3; ++j)
-        for (int k = j; k < 3; ++k) entries3[n++] = {i, j, k};
-    n = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = i; j < 3; ++j)
-        for (int k = j; k < 3; ++k)
-          for (int l = k; l < 3; ++l) entries4[n++] = {i, j, k, l};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) {
-          std::array<int, 3> s{i, j, k};
-          std::sort(s.begin(), s.end());
-          for (int e = 0; e < 10; ++e)
-            if (entries3[e] == s) order3[i][j][k] = e;
-          for (int l = 0; l < 3; ++l) {
-            std::array<int, 4> t{i, j, k, l};
-            std::sort(t.begin(), t.end());
-            for (int e = 0; e < 15; ++e)
-              if (entries4[e] == t) order4[i][j][k][l] = e;
-          }
-        }
-  }
-};
-
-const SymmetricIndex& symmetricIndex() {
-  static const SymmetricIndex index;
-  return index;
-}
+using moments_detail::kSymmetricTables;
 
 }  // namespace
 
 void PositionMoments::addPoint(const Eigen::Vector3d& q, double weight) {
-  const SymmetricIndex& index = symmetricIndex();
+  const auto& index = kSymmetricTables;
   s0 += weight;
   s1 += weight * q;
   s2.noalias() += weight * q * q.transpose();
@@ -69,17 +32,9 @@ void PositionMoments::add(const PositionMoments& other) {
   for (int e = 0; e < 15; ++e) s4[e] += other.s4[e];
 }
 
-double PositionMoments::third(int i, int j, int k) const {
-  return s3[symmetricIndex().order3[i][j][k]];
-}
-
-double PositionMoments::fourth(int i, int j, int k, int l) const {
-  return s4[symmetricIndex().order4[i][j][k][l]];
-}
-
 PositionMoments PositionMoments::shifted(const Eigen::Vector3d& t) const {
   // Binomial expansion of Σw·Π(q_i - t_i) over every subset of the multi-index.
-  const SymmetricIndex& index = symmetricIndex();
+  const auto& index = kSymmetricTables;
   PositionMoments out;
   out.s0 = s0;
   out.s1 = s1 - t * s0;

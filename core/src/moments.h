@@ -12,6 +12,75 @@
 
 namespace primseg {
 
+namespace moments_detail {
+
+/// Index tables of the symmetric-compressed 3rd and 4th orders, built at compile time so that
+/// the hot accessors are a plain table load (no function-local static guard per access).
+struct SymmetricTables {
+  int entries3[10][3] = {};
+  int entries4[15][4] = {};
+  int order3[27] = {};  // (i*3+j)*3+k -> entry
+  int order4[81] = {};  // ((i*3+j)*3+k)*3+l -> entry
+};
+
+constexpr SymmetricTables makeSymmetricTables() {
+  SymmetricTables t;
+  int n = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j)
+      for (int k = j; k < 3; ++k) {
+        t.entries3[n][0] = i;
+        t.entries3[n][1] = j;
+        t.entries3[n][2] = k;
+        ++n;
+      }
+  n = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j)
+      for (int k = j; k < 3; ++k)
+        for (int l = k; l < 3; ++l) {
+          t.entries4[n][0] = i;
+          t.entries4[n][1] = j;
+          t.entries4[n][2] = k;
+          t.entries4[n][3] = l;
+          ++n;
+        }
+  // A multi-index's entry depends only on how many of its indices are 0, 1 and 2.
+  for (int e = 0; e < 10; ++e)
+    for (int x = 0; x < 27; ++x) {
+      const int idx[3] = {x / 9, (x / 3) % 3, x % 3};
+      int same = 0;
+      for (int c = 0; c < 3; ++c) {
+        int countEntry = 0, countIndex = 0;
+        for (int q = 0; q < 3; ++q) {
+          countEntry += t.entries3[e][q] == c;
+          countIndex += idx[q] == c;
+        }
+        same += countEntry == countIndex;
+      }
+      if (same == 3) t.order3[x] = e;
+    }
+  for (int e = 0; e < 15; ++e)
+    for (int x = 0; x < 81; ++x) {
+      const int idx[4] = {x / 27, (x / 9) % 3, (x / 3) % 3, x % 3};
+      int same = 0;
+      for (int c = 0; c < 3; ++c) {
+        int countEntry = 0, countIndex = 0;
+        for (int q = 0; q < 4; ++q) {
+          countEntry += t.entries4[e][q] == c;
+          countIndex += idx[q] == c;
+        }
+        same += countEntry == countIndex;
+      }
+      if (same == 3) t.order4[x] = e;
+    }
+  return t;
+}
+
+inline constexpr SymmetricTables kSymmetricTables = makeSymmetricTables();
+
+}  // namespace moments_detail
+
 /// Σw, Σw·p, Σw·p⊗p, Σw·p⊗p⊗p, Σw·p⊗p⊗p⊗p of points p relative to `anchor`.
 /// 3rd and 4th orders are stored symmetric-compressed (10 and 15 entries).
 struct PositionMoments {
@@ -27,8 +96,12 @@ struct PositionMoments {
   /// (q' = q - offset).
   PositionMoments shifted(const Eigen::Vector3d& offset) const;
 
-  double third(int i, int j, int k) const;
-  double fourth(int i, int j, int k, int l) const;
+  double third(int i, int j, int k) const {
+    return s3[moments_detail::kSymmetricTables.order3[(i * 3 + j) * 3 + k]];
+  }
+  double fourth(int i, int j, int k, int l) const {
+    return s4[moments_detail::kSymmetricTables.order4[((i * 3 + j) * 3 + k) * 3 + l]];
+  }
   /// Σw·(x·p)(y·p)(z·p) for three directions.
   double contract3(const Eigen::Vector3d& x, const Eigen::Vector3d& y,
                    const Eigen::Vector3d& z) const;
@@ -50,6 +123,18 @@ struct NormalMoments {
   void addFace(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid, double weight);
   void add(const NormalMoments& other);
   NormalMoments shifted(const Eigen::Vector3d& offset) const;
+
+  /// An upper bound of the middle eigenvalue of n2/area, and of the centred normal covariance
+  /// n2/area - m mᵀ (m = n1/area): both are at most trace - vᵀ(n2/area)v with v = m/|m|
+  /// (the largest eigenvalue is at least that Rayleigh quotient). Lets the curved fitters
+  /// reject a flat cluster without an eigen-solver; negative when it cannot say (no mean
+  /// normal).
+  double middleSpreadUpperBound() const {
+    const double norm = n1.norm();
+    if (!(area > 0.0) || !(norm > 0.0)) return -1.0;
+    const Eigen::Vector3d v = n1 / norm;
+    return (n2.trace() - v.dot(n2 * v)) / area;
+  }
 };
 
 }  // namespace primseg
