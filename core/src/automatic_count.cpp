@@ -15,6 +15,8 @@ constexpr double kSignificantJump = 10.0;
 // kMinCrossingRms of the diagonal, cross surfaces.
 constexpr double kRmsOverLevel = 5.0;
 constexpr double kMinCrossingRms = 1e-3;
+// Merges over which the typical RMS is taken.
+constexpr size_t kRmsWindow = 8;
 
 }  // namespace
 
@@ -38,7 +40,18 @@ uint32_t automaticClusterCount(const MergeTree& tree) {
   }
   size_t rmsLimit = firstCandidate;
   const double crossingRms = std::max(kMinCrossingRms, kRmsOverLevel * level);
-  while (rmsLimit < steps && tree.steps[rmsLimit].relativeRms <= crossingRms) ++rmsLimit;
+  // The range ends where merges typically (the median of the last few) have left that level:
+  // one odd merge (a sliver, a noisy patch) does not end it.
+  std::vector<double> window;
+  const auto typicalRmsUpTo = [&](size_t i) {
+    window.clear();
+    for (size_t k = std::max(firstCandidate, i + 1 >= kRmsWindow ? i + 1 - kRmsWindow : 0); k <= i;
+         ++k)
+      window.push_back(tree.steps[k].relativeRms);
+    std::nth_element(window.begin(), window.begin() + window.size() / 2, window.end());
+    return static_cast<double>(window[window.size() / 2]);
+  };
+  while (rmsLimit < steps && typicalRmsUpTo(rmsLimit) <= crossingRms) ++rmsLimit;
 
   // Within that range, the costs stay at their tessellation level while pieces of one surface
   // join and jump by orders of magnitude at the first merge across a boundary. Costs are not
@@ -50,8 +63,16 @@ uint32_t automaticClusterCount(const MergeTree& tree) {
   size_t cutStep = rmsLimit;
   for (size_t i = firstCandidate; i < steps && i <= rmsLimit; ++i) {
     const double cost = std::max(kCostFloor, static_cast<double>(tree.steps[i].cost));
-    if (cost / runningMax >= bestRatio) {
-      bestRatio = cost / runningMax;
+    // A boundary crossing is followed by more of them; a lone expensive merge (noise) is not:
+    // the jump counts only as far as the low quarter of the next merges keeps it.
+    window.clear();
+    const size_t length = std::max<size_t>(1, std::min<size_t>(kRmsWindow, (steps - i + 1) / 2));
+    for (size_t k = i; k < i + length; ++k)
+      window.push_back(std::max(kCostFloor, static_cast<double>(tree.steps[k].cost)));
+    std::nth_element(window.begin(), window.begin() + window.size() / 4, window.end());
+    const double sustained = std::min(cost, static_cast<double>(window[window.size() / 4]));
+    if (sustained / runningMax >= bestRatio) {
+      bestRatio = sustained / runningMax;
       cutStep = i;
     }
     runningMax = std::max(runningMax, cost);
