@@ -84,11 +84,16 @@ bool isDesired(const Primitive& p, const std::vector<Eigen::Vector3d>& points) {
 }
 
 /// The type whose refit explains the points best, weighted by priority (alpha_pri of eq. 5),
-/// among the recorded primitive and the alternatives. The recorded one wins ties.
-Primitive decideType(const ClusterFits& fits, const std::vector<Eigen::Vector3d>& allPoints) {
+/// among the recorded primitive and the alternatives. The recorded one wins ties. The points
+/// are vertices and face centroids: vertices alone would let a sphere through the eight
+/// corners of a cube claim it with zero error, while its face centroids lie far inside.
+Primitive decideType(const ClusterFits& fits, const std::vector<Eigen::Vector3d>& vertices,
+                     const std::vector<Eigen::Vector3d>& centroids) {
   std::vector<Eigen::Vector3d> points;
-  const size_t stride = std::max<size_t>(1, allPoints.size() / kMaxTypeDecisionPoints);
-  for (size_t i = 0; i < allPoints.size(); i += stride) points.push_back(allPoints[i]);
+  for (const auto* list : {&vertices, &centroids}) {
+    const size_t stride = std::max<size_t>(1, list->size() / (kMaxTypeDecisionPoints / 2));
+    for (size_t i = 0; i < list->size(); i += stride) points.push_back((*list)[i]);
+  }
   const auto priority = [](const Primitive& p) {
     return primitiveFitters()[static_cast<int>(p.type)]->priority();
   };
@@ -167,6 +172,8 @@ Segmentation finishSegmentation(const Mesh& mesh, const NormalizedFrame& frame,
   Segmentation result;
   result.clusters.resize(clusterCount);
   const auto clusterVertices = verticesOfClusters(mesh, faceLabels, clusterCount);
+  std::vector<std::vector<uint32_t>> clusterFaces(clusterCount);
+  for (uint32_t f = 0; f < mesh.faceCount(); ++f) clusterFaces[faceLabels[f]].push_back(f);
 
   std::vector<float> vertexError(mesh.vertexCount(), std::numeric_limits<float>::infinity());
   for (size_t c = 0; c < clusterCount; ++c) {
@@ -175,7 +182,16 @@ Segmentation finishSegmentation(const Mesh& mesh, const NormalizedFrame& frame,
     const size_t stride = std::max<size_t>(1, vertexIds.size() / kMaxRefitPoints);
     for (size_t i = 0; i < vertexIds.size(); i += stride)
       points.push_back(frame.toNormalized(mesh.vertices[vertexIds[i]]));
-    Primitive primitive = refitPrimitive(decideType(fits[c], points), points);
+    std::vector<Eigen::Vector3d> centroids;
+    const auto& faceIds = clusterFaces[c];
+    const size_t faceStride = std::max<size_t>(1, faceIds.size() / kMaxTypeDecisionPoints);
+    for (size_t i = 0; i < faceIds.size(); i += faceStride) {
+      const Triangle& t = mesh.faces[faceIds[i]];
+      if (mesh.faceIsDegenerate[faceIds[i]]) continue;
+      centroids.push_back(frame.toNormalized(
+          (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0));
+    }
+    Primitive primitive = refitPrimitive(decideType(fits[c], points, centroids), points);
 
     Cluster& cluster = result.clusters[c];
     cluster.id = static_cast<uint32_t>(c);
