@@ -1,5 +1,7 @@
 #include "cluster_results.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +16,30 @@ namespace {
 /// At most this many points per cluster drive the nonlinear refit (a deterministic stride);
 /// all points are still measured afterwards.
 constexpr size_t kMaxRefitPoints = 4000;
+
+/// Adds face `f`'s quadrature samples (the rule of ClusterStats::ofFace) straight to `stats`,
+/// relative to its anchor: one pass over the faces of a cut, no per-face re-anchoring.
+void addFaceSamples(const Mesh& mesh, uint32_t f, const NormalizedFrame& frame,
+                    ClusterStats& stats) {
+  ++stats.faceCount;
+  if (mesh.faceIsDegenerate[f]) return;
+  const Triangle& t = mesh.faces[f];
+  const Eigen::Vector3d a = frame.toNormalized(mesh.vertices[t[0]]) - stats.anchor;
+  const Eigen::Vector3d b = frame.toNormalized(mesh.vertices[t[1]]) - stats.anchor;
+  const Eigen::Vector3d c = frame.toNormalized(mesh.vertices[t[2]]) - stats.anchor;
+  const double area = 0.5 * (b - a).cross(c - a).norm();
+  if (!(area > 0.0)) return;
+  const Eigen::Vector3d centroid = (a + b + c) / 3.0;
+  const double wVertex = area / 20.0, wMid = area * 2.0 / 15.0, wCentre = area * 9.0 / 20.0;
+  stats.positions.addPoint(a, wVertex);
+  stats.positions.addPoint(b, wVertex);
+  stats.positions.addPoint(c, wVertex);
+  stats.positions.addPoint(0.5 * (a + b), wMid);
+  stats.positions.addPoint(0.5 * (b + c), wMid);
+  stats.positions.addPoint(0.5 * (c + a), wMid);
+  stats.positions.addPoint(centroid, wCentre);
+  stats.normals.addFace(mesh.faceNormals[f], centroid, area);
+}
 
 /// A cone of small half-angle sharing the cylinder's axis and its radius at `cylinder.point`,
 /// opening towards `sign`·axis.
@@ -48,7 +74,9 @@ std::vector<std::vector<uint32_t>> verticesOfClusters(const Mesh& mesh,
 }
 
 /// Points whose refit decides the type: fewer than the final refit, it only has to rank.
-constexpr size_t kMaxTypeDecisionPoints = 600;
+constexpr size_t kMaxTypeDecisionPoints = 300;
+/// Levenberg–Marquardt iterations for ranking the alternative types.
+constexpr int kTypeDecisionIterations = 12;
 /// Clusters fitting their recorded primitive this well (RMS relative to the diagonal) are
 /// exact; no other type can do better.
 constexpr double kExactRms = 1e-7;
@@ -102,7 +130,7 @@ Primitive decideType(const ClusterFits& fits, const std::vector<Eigen::Vector3d>
   const double count = static_cast<double>(std::max<size_t>(1, points.size()));
   if (fits.alternatives.empty() || bestScore / count <= kExactRms * kExactRms) return best;
   for (const Primitive& alternative : fits.alternatives) {
-    const Primitive candidate = refitPrimitive(alternative, points);
+    const Primitive candidate = refitPrimitive(alternative, points, kTypeDecisionIterations);
     if (!isDesired(candidate, points)) continue;
     const double score = priority(candidate) * sumOfSquares(candidate, points);
     if (score < bestScore) {
@@ -132,12 +160,11 @@ std::vector<ClusterFits> fitClusterPrimitives(const Mesh& mesh, const Normalized
   std::vector<bool> started(clusterCount, false);
   for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
     const uint32_t c = faceLabels[f];
-    const ClusterStats face = ClusterStats::ofFace(mesh, f, frame);
     if (!started[c]) {
-      stats[c] = face;
+      stats[c] = ClusterStats::ofFace(mesh, f, frame);
       started[c] = true;
     } else {
-      stats[c].absorb(face);
+      addFaceSamples(mesh, f, frame, stats[c]);
     }
   }
   std::vector<ClusterFits> fits(clusterCount);

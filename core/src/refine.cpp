@@ -29,7 +29,7 @@ double faceMisfit(const Mesh& mesh, const NormalizedFrame& frame, uint32_t f, co
 
 }  // namespace
 
-void refineBoundaries(const Mesh& mesh, const NormalizedFrame& frame,
+bool refineBoundaries(const Mesh& mesh, const NormalizedFrame& frame,
                       const std::vector<Primitive>& primitives, std::vector<uint32_t>& labels) {
   constexpr int kPasses = 2;
   constexpr double kClearlyBetter = 0.25;
@@ -42,6 +42,7 @@ void refineBoundaries(const Mesh& mesh, const NormalizedFrame& frame,
   std::vector<uint32_t> minimumSize(clusterSize.size());
   for (size_t c = 0; c < clusterSize.size(); ++c)
     minimumSize[c] = std::max<uint32_t>(1, clusterSize[c] / 2);
+  bool anyMoved = false;
   for (int pass = 0; pass < kPasses; ++pass) {
     bool moved = false;
     for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
@@ -71,9 +72,11 @@ void refineBoundaries(const Mesh& mesh, const NormalizedFrame& frame,
         moved = true;
       }
     }
+    anyMoved = anyMoved || moved;
     if (!moved) break;
   }
-  makeClustersConnected(mesh, primitives.size(), labels);
+  if (anyMoved) makeClustersConnected(mesh, primitives.size(), labels);
+  return anyMoved;
 }
 
 void makeClustersConnected(const Mesh& mesh, size_t clusterCount, std::vector<uint32_t>& labels) {

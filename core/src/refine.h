@@ -12,7 +12,8 @@
 namespace primseg {
 
 /// `primitives` are in the normalized frame, one per label. Keeps the number of clusters.
-void refineBoundaries(const Mesh& mesh, const NormalizedFrame& frame,
+/// Returns whether any face changed cluster.
+bool refineBoundaries(const Mesh& mesh, const NormalizedFrame& frame,
                       const std::vector<Primitive>& primitives, std::vector<uint32_t>& labels);
 
 /// Reassigns every piece of a cluster but its largest to the neighbouring cluster it shares

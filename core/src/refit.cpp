@@ -87,7 +87,8 @@ struct Parametrisation {
   }
 };
 
-Primitive levenbergMarquardt(const Primitive& initial, const std::vector<Eigen::Vector3d>& points) {
+Primitive levenbergMarquardt(const Primitive& initial, const std::vector<Eigen::Vector3d>& points,
+                             int maxIterations) {
   const Parametrisation parametrisation(initial);
   Eigen::VectorXd x = parametrisation.initialParameters();
   const int n = static_cast<int>(x.size());
@@ -102,7 +103,7 @@ Primitive levenbergMarquardt(const Primitive& initial, const std::vector<Eigen::
   double cost = r.squaredNorm();
   double lambda = 1e-3;
   Eigen::MatrixXd jacobian(m, n);
-  for (int iteration = 0; iteration < 40; ++iteration) {
+  for (int iteration = 0; iteration < maxIterations; ++iteration) {
     for (int j = 0; j < n; ++j) {  // forward differences: the distances are cheap
       Eigen::VectorXd shifted = x;
       const double step = 1e-7 * std::max(1.0, std::abs(x[j]));
@@ -139,11 +140,12 @@ Primitive levenbergMarquardt(const Primitive& initial, const std::vector<Eigen::
 
 }  // namespace
 
-Primitive refitPrimitive(const Primitive& initial, const std::vector<Eigen::Vector3d>& points) {
+Primitive refitPrimitive(const Primitive& initial, const std::vector<Eigen::Vector3d>& points,
+                         int maxIterations) {
   if (points.size() < 3) return initial;
   const Primitive candidate = initial.type == PrimitiveType::kPlane
                                   ? refitPlane(initial, points)
-                                  : levenbergMarquardt(initial, points);
+                                  : levenbergMarquardt(initial, points, maxIterations);
   return sumOfSquares(candidate, points) <= sumOfSquares(initial, points) ? candidate : initial;
 }
 

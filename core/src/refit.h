@@ -13,6 +13,8 @@ namespace primseg {
 /// Returns the primitive minimising Σ dist(p, P)² over `points`, starting from `initial`;
 /// returns `initial` unchanged when the refit does not lower the error. Points and primitive
 /// share one frame (the caller uses the unit-diagonal frame for conditioning).
-Primitive refitPrimitive(const Primitive& initial, const std::vector<Eigen::Vector3d>& points);
+/// `maxIterations` bounds the Levenberg–Marquardt iterations (a quick ranking needs few).
+Primitive refitPrimitive(const Primitive& initial, const std::vector<Eigen::Vector3d>& points,
+                         int maxIterations = 40);
 
 }  // namespace primseg

@@ -51,9 +51,9 @@ Segmentation cutMergeTree(const Mesh& mesh, const MergeTree& tree, uint32_t clus
   if (options.refineBoundaries) {
     std::vector<Primitive> recorded;
     for (const ClusterFits& f : fits) recorded.push_back(f.recorded);
-    refineBoundaries(mesh, frame, recorded, cut.faceLabels);
-    fits =
-        fitClusterPrimitives(mesh, frame, cut.faceLabels, cut.clusterTypes, options.allowedTypes);
+    if (refineBoundaries(mesh, frame, recorded, cut.faceLabels))
+      fits =
+          fitClusterPrimitives(mesh, frame, cut.faceLabels, cut.clusterTypes, options.allowedTypes);
   }
   return finishSegmentation(mesh, frame, std::move(cut.faceLabels), fits);
 }
