@@ -16,6 +16,15 @@ namespace {
 
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 
+/// Speed (issue #5), a deliberate departure from re-evaluating every pair of a grown cluster:
+/// when the surviving cluster of a merge has more neighbours than this, only its pairs whose
+/// shared boundary changed are re-evaluated at once; the others keep their queued entries,
+/// which are re-evaluated lazily when they reach the top of the queue (see run()). Without it
+/// a large cluster growing one face at a time along a long front (a finely tessellated
+/// cylinder) re-evaluates its whole front per merge, which makes the clustering quadratic.
+/// Below the threshold the clustering is exactly the eager one.
+constexpr size_t kEagerUpdateDegree = 32;
+
 /// Two adjacent clusters and the mesh edges between them.
 struct ClusterPair {
   uint32_t a = kNone;
@@ -29,6 +38,7 @@ struct ClusterPair {
   // so the merge reuses it instead of evaluating the pair a second time.
   double unionErrorSum = 0.0;
   PrimitiveType unionType = PrimitiveType::kPlane;
+  uint32_t evaluatedAt = 0;  // merges done when the pair was last evaluated
   uint32_t other(uint32_t c) const { return c == a ? b : a; }
 };
 
@@ -74,6 +84,11 @@ class HierarchicalClustering {
   MergeEvaluation evaluate(const ClusterPair& pair) const;
   double smoothnessChange(const ClusterPair& pair) const;
   void push(uint32_t pairIndex);
+  void enqueue(uint32_t pairIndex, const MergeEvaluation& evaluation);
+  QueueEntry entryOf(uint32_t pairIndex, const MergeEvaluation& evaluation) const;
+  bool isStale(const ClusterPair& pair) const {
+    return pair.evaluatedAt < std::max(lastChange_[pair.a], lastChange_[pair.b]);
+  }
   void merge(uint32_t pairIndex, const MergeEvaluation& evaluation, MergeTree& tree);
   void detachPair(uint32_t cluster, uint32_t pairIndex);
   ClusterSummary summary(uint32_t c) const {
@@ -97,6 +112,9 @@ class HierarchicalClustering {
   std::vector<ClusterPair> pairs_;
   std::vector<std::vector<uint32_t>> pairsOfCluster_;
   std::vector<uint32_t> scratchPairOf_;  // cluster -> pair with the surviving cluster
+  std::vector<uint32_t> lastChange_;     // cluster -> merges done when it last grew
+  std::vector<uint32_t> touchedPairs_;   // scratch: pairs whose shared boundary a merge changed
+  uint32_t mergeCount_ = 0;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, LaterInQueue> queue_;
 };
 
@@ -113,6 +131,7 @@ void HierarchicalClustering::initialise() {
   nextFace_.assign(faceCount, kNone);
   pairsOfCluster_.assign(faceCount, {});
   scratchPairOf_.assign(faceCount, kNone);
+  lastChange_.assign(faceCount, 0);
 
   edgeLength_.resize(mesh_.edgeVertices.size());
   for (size_t e = 0; e < mesh_.edgeVertices.size(); ++e) {
@@ -195,11 +214,27 @@ void HierarchicalClustering::push(uint32_t pairIndex) {
   ++pair.version;
   const MergeEvaluation evaluation = evaluate(pair);
   if (!evaluation.valid) return;
+  enqueue(pairIndex, evaluation);
+}
+
+void HierarchicalClustering::enqueue(uint32_t pairIndex, const MergeEvaluation& evaluation) {
+  ClusterPair& pair = pairs_[pairIndex];
   pair.unionErrorSum = evaluation.choice.fit.errorSum;
   pair.unionType = evaluation.choice.fit.primitive.type;
-  queue_.push({evaluation.cost, evaluation.smoothness,
-               stats_[pair.a].faceCount + stats_[pair.b].faceCount, std::min(pair.a, pair.b),
-               std::max(pair.a, pair.b), pairIndex, pair.version});
+  pair.evaluatedAt = mergeCount_;
+  queue_.push(entryOf(pairIndex, evaluation));
+}
+
+QueueEntry HierarchicalClustering::entryOf(uint32_t pairIndex,
+                                           const MergeEvaluation& evaluation) const {
+  const ClusterPair& pair = pairs_[pairIndex];
+  return {evaluation.cost,
+          evaluation.smoothness,
+          stats_[pair.a].faceCount + stats_[pair.b].faceCount,
+          std::min(pair.a, pair.b),
+          std::max(pair.a, pair.b),
+          pairIndex,
+          pair.version};
 }
 
 void HierarchicalClustering::detachPair(uint32_t cluster, uint32_t pairIndex) {
@@ -233,6 +268,8 @@ void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& ev
           : 0.0f;
   tree.steps.push_back(step);
   clusterNode_[keep] = tree.faceCount + static_cast<uint32_t>(tree.steps.size()) - 1;
+  mergeCount_ = static_cast<uint32_t>(tree.steps.size());
+  lastChange_[keep] = mergeCount_;
 
   clusterBoundary_[keep] =
       std::max(0.0, clusterBoundary_[a] + clusterBoundary_[b] - 2.0 * merged.sharedLength);
@@ -245,6 +282,7 @@ void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& ev
 
   merged.alive = false;
   detachPair(keep, pairIndex);
+  touchedPairs_.clear();
   for (uint32_t p : pairsOfCluster_[keep]) scratchPairOf_[pairs_[p].other(keep)] = p;
   for (uint32_t p : pairsOfCluster_[gone]) {
     if (p == pairIndex) continue;
@@ -256,6 +294,7 @@ void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& ev
       target.sharedEdges.insert(target.sharedEdges.end(), moving.sharedEdges.begin(),
                                 moving.sharedEdges.end());
       target.sharedLength += moving.sharedLength;
+      touchedPairs_.push_back(existing);
       moving.alive = false;
       moving.sharedEdges = {};
       detachPair(neighbour, p);
@@ -266,13 +305,16 @@ void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& ev
         moving.b = keep;
       pairsOfCluster_[keep].push_back(p);
       scratchPairOf_[neighbour] = p;
+      touchedPairs_.push_back(p);
     }
   }
   pairsOfCluster_[gone] = {};
   stats_[gone] = ClusterStats{};
-  for (uint32_t p : pairsOfCluster_[keep]) {
-    scratchPairOf_[pairs_[p].other(keep)] = kNone;
-    push(p);
+  for (uint32_t p : pairsOfCluster_[keep]) scratchPairOf_[pairs_[p].other(keep)] = kNone;
+  if (pairsOfCluster_[keep].size() <= kEagerUpdateDegree) {
+    for (uint32_t p : pairsOfCluster_[keep]) push(p);
+  } else {
+    for (uint32_t p : touchedPairs_) push(p);  // the rest is re-evaluated lazily (run())
   }
 }
 
@@ -289,17 +331,33 @@ Expected<MergeTree> HierarchicalClustering::run(const ProgressCallback& progress
   while (!queue_.empty()) {
     const QueueEntry entry = queue_.top();
     queue_.pop();
-    const ClusterPair& pair = pairs_[entry.pair];
+    ClusterPair& pair = pairs_[entry.pair];
     if (!pair.alive || pair.version != entry.version) continue;
-    MergeEvaluation evaluation;  // as evaluated when queued (see ClusterPair::unionErrorSum)
-    evaluation.valid = true;
-    evaluation.cost = entry.cost;
-    evaluation.smoothness = entry.smoothness;
-    evaluation.choice.valid = true;
-    evaluation.choice.fit.valid = true;
-    evaluation.choice.fit.errorSum = pair.unionErrorSum;
-    evaluation.choice.fit.primitive.type = pair.unionType;
-    merge(entry.pair, evaluation, tree);
+    if (isStale(pair)) {
+      // Lazy re-evaluation (kEagerUpdateDegree): one of the clusters grew since the entry was
+      // queued. Merge now if the fresh entry would still be first in the queue; otherwise
+      // queue it at its new cost.
+      ++pair.version;
+      const MergeEvaluation fresh = evaluate(pair);
+      if (!fresh.valid) continue;
+      const QueueEntry freshEntry = entryOf(entry.pair, fresh);
+      if (fresh.cost > entry.cost ||
+          (!queue_.empty() && LaterInQueue()(freshEntry, queue_.top()))) {
+        enqueue(entry.pair, fresh);
+        continue;
+      }
+      merge(entry.pair, fresh, tree);
+    } else {
+      MergeEvaluation evaluation;  // as evaluated when queued (see ClusterPair::unionErrorSum)
+      evaluation.valid = true;
+      evaluation.cost = entry.cost;
+      evaluation.smoothness = entry.smoothness;
+      evaluation.choice.valid = true;
+      evaluation.choice.fit.valid = true;
+      evaluation.choice.fit.errorSum = pair.unionErrorSum;
+      evaluation.choice.fit.primitive.type = pair.unionType;
+      merge(entry.pair, evaluation, tree);
+    }
     if (progress && tree.steps.size() % reportEvery == 0 &&
         !progress(std::min(1.0, static_cast<double>(tree.steps.size()) / expectedMerges)))
       return Error{ErrorCode::kCancelled, "segmentation cancelled"};
