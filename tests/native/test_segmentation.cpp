@@ -232,3 +232,21 @@ TEST(Segmentation, ProgressIsReportedAndCancelStops) {
 
 }  // namespace
 }  // namespace primseg
+
+namespace primseg {
+namespace {
+
+TEST(AutomaticCount, NoisyScanOfAPartFindsItsSurfaces) {
+  // Noise well above float round-off: the automatic stop must tolerate it rather than leave
+  // hundreds of noise-sized clusters.
+  TriangleSoup soup = synthetic::cappedCylinder(1.0, 3.0, 128, 64);
+  synthetic::addNoise(soup, 0.01, 3);
+  const Mesh mesh = synthetic::toMesh(soup);
+  const Expected<SegmentationRun> run = segmentMesh(mesh, {});
+  ASSERT_TRUE(run.ok());
+  EXPECT_GE(run.value().segmentation.clusters.size(), 3u);
+  EXPECT_LE(run.value().segmentation.clusters.size(), 6u);
+}
+
+}  // namespace
+}  // namespace primseg
