@@ -81,15 +81,6 @@ constexpr int kTypeDecisionIterations = 12;
 /// exact; no other type can do better.
 constexpr double kExactRms = 1e-7;
 
-double sumOfSquares(const Primitive& primitive, const std::vector<Eigen::Vector3d>& points) {
-  double sum = 0.0;
-  for (const auto& p : points) {
-    const double d = distanceToPrimitive(primitive, p);
-    sum += d * d;
-  }
-  return sum;
-}
-
 /// The undesired cases of eq. 5, checked again after the refit moved the parameters.
 bool isDesired(const Primitive& p, const std::vector<Eigen::Vector3d>& points) {
   switch (p.type) {
@@ -126,13 +117,13 @@ Primitive decideType(const ClusterFits& fits, const std::vector<Eigen::Vector3d>
     return primitiveFitters()[static_cast<int>(p.type)]->priority();
   };
   Primitive best = refitPrimitive(fits.recorded, points);
-  double bestScore = priority(best) * sumOfSquares(best, points);
+  double bestScore = priority(best) * sumOfSquaredDistances(best, points);
   const double count = static_cast<double>(std::max<size_t>(1, points.size()));
   if (fits.alternatives.empty() || bestScore / count <= kExactRms * kExactRms) return best;
   for (const Primitive& alternative : fits.alternatives) {
     const Primitive candidate = refitPrimitive(alternative, points, kTypeDecisionIterations);
     if (!isDesired(candidate, points)) continue;
-    const double score = priority(candidate) * sumOfSquares(candidate, points);
+    const double score = priority(candidate) * sumOfSquaredDistances(candidate, points);
     if (score < bestScore) {
       best = candidate;
       bestScore = score;

@@ -11,15 +11,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double sumOfSquares(const Primitive& primitive, const std::vector<Eigen::Vector3d>& points) {
-  double sum = 0.0;
-  for (const auto& p : points) {
-    const double d = distanceToPrimitive(primitive, p);
-    sum += d * d;
-  }
-  return sum;
-}
-
 /// Orthogonal regression: the least-squares plane on true distances is the PCA plane.
 Primitive refitPlane(const Primitive& initial, const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -140,13 +131,25 @@ Primitive levenbergMarquardt(const Primitive& initial, const std::vector<Eigen::
 
 }  // namespace
 
+double sumOfSquaredDistances(const Primitive& primitive,
+                             const std::vector<Eigen::Vector3d>& points) {
+  double sum = 0.0;
+  for (const auto& p : points) {
+    const double d = distanceToPrimitive(primitive, p);
+    sum += d * d;
+  }
+  return sum;
+}
+
 Primitive refitPrimitive(const Primitive& initial, const std::vector<Eigen::Vector3d>& points,
                          int maxIterations) {
   if (points.size() < 3) return initial;
   const Primitive candidate = initial.type == PrimitiveType::kPlane
                                   ? refitPlane(initial, points)
                                   : levenbergMarquardt(initial, points, maxIterations);
-  return sumOfSquares(candidate, points) <= sumOfSquares(initial, points) ? candidate : initial;
+  return sumOfSquaredDistances(candidate, points) <= sumOfSquaredDistances(initial, points)
+             ? candidate
+             : initial;
 }
 
 }  // namespace primseg

@@ -10,6 +10,10 @@
 
 namespace primseg {
 
+/// Σ dist(p, P)² over `points` (true distances).
+double sumOfSquaredDistances(const Primitive& primitive,
+                             const std::vector<Eigen::Vector3d>& points);
+
 /// Returns the primitive minimising Σ dist(p, P)² over `points`, starting from `initial`;
 /// returns `initial` unchanged when the refit does not lower the error. Points and primitive
 /// share one frame (the caller uses the unit-diagonal frame for conditioning).
