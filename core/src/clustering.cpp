@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #include <unordered_map>
 #include <vector>
 
@@ -91,6 +90,7 @@ class HierarchicalClustering {
   }
   void merge(uint32_t pairIndex, const MergeEvaluation& evaluation, MergeTree& tree);
   void detachPair(uint32_t cluster, uint32_t pairIndex);
+  void compactQueue();
   ClusterSummary summary(uint32_t c) const {
     return {clusterType_[c], clusterError_[c], stats_[c].area()};
   }
@@ -115,7 +115,10 @@ class HierarchicalClustering {
   std::vector<uint32_t> lastChange_;     // cluster -> merges done when it last grew
   std::vector<uint32_t> touchedPairs_;   // scratch: pairs whose shared boundary a merge changed
   uint32_t mergeCount_ = 0;
-  std::priority_queue<QueueEntry, std::vector<QueueEntry>, LaterInQueue> queue_;
+  // A binary heap (std::push_heap/pop_heap with LaterInQueue, as std::priority_queue) that
+  // compactQueue() can sweep: superseded entries would otherwise pile up to several per face.
+  std::vector<QueueEntry> queue_;
+  size_t alivePairs_ = 0;
 };
 
 void HierarchicalClustering::initialise() {
@@ -222,7 +225,21 @@ void HierarchicalClustering::enqueue(uint32_t pairIndex, const MergeEvaluation& 
   pair.unionErrorSum = evaluation.choice.fit.errorSum;
   pair.unionType = evaluation.choice.fit.primitive.type;
   pair.evaluatedAt = mergeCount_;
-  queue_.push(entryOf(pairIndex, evaluation));
+  queue_.push_back(entryOf(pairIndex, evaluation));
+  std::push_heap(queue_.begin(), queue_.end(), LaterInQueue());
+}
+
+void HierarchicalClustering::compactQueue() {
+  // Drops entries of dead pairs and superseded versions. The live entries keep their order:
+  // LaterInQueue is a strict total order on them (one live entry per pair, one pair per two
+  // clusters), so the merges do not change.
+  queue_.erase(std::remove_if(queue_.begin(), queue_.end(),
+                              [&](const QueueEntry& entry) {
+                                const ClusterPair& pair = pairs_[entry.pair];
+                                return !pair.alive || pair.version != entry.version;
+                              }),
+               queue_.end());
+  std::make_heap(queue_.begin(), queue_.end(), LaterInQueue());
 }
 
 QueueEntry HierarchicalClustering::entryOf(uint32_t pairIndex,
@@ -281,6 +298,7 @@ void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& ev
   lastFace_[keep] = lastFace_[gone];
 
   merged.alive = false;
+  --alivePairs_;
   detachPair(keep, pairIndex);
   touchedPairs_.clear();
   for (uint32_t p : pairsOfCluster_[keep]) scratchPairOf_[pairs_[p].other(keep)] = p;
@@ -296,6 +314,7 @@ void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& ev
       target.sharedLength += moving.sharedLength;
       touchedPairs_.push_back(existing);
       moving.alive = false;
+      --alivePairs_;
       moving.sharedEdges = {};
       detachPair(neighbour, p);
     } else {
@@ -328,9 +347,12 @@ Expected<MergeTree> HierarchicalClustering::run(const ProgressCallback& progress
       tree.faceCount > tree.componentCount ? tree.faceCount - tree.componentCount : 1;
   const uint32_t reportEvery = std::max<uint32_t>(1, expectedMerges / 100);
   tree.steps.reserve(expectedMerges);
+  alivePairs_ = pairs_.size();
   while (!queue_.empty()) {
-    const QueueEntry entry = queue_.top();
-    queue_.pop();
+    if (queue_.size() > 2 * alivePairs_ + 1024) compactQueue();
+    std::pop_heap(queue_.begin(), queue_.end(), LaterInQueue());
+    const QueueEntry entry = queue_.back();
+    queue_.pop_back();
     ClusterPair& pair = pairs_[entry.pair];
     if (!pair.alive || pair.version != entry.version) continue;
     if (isStale(pair)) {
@@ -342,7 +364,7 @@ Expected<MergeTree> HierarchicalClustering::run(const ProgressCallback& progress
       if (!fresh.valid) continue;
       const QueueEntry freshEntry = entryOf(entry.pair, fresh);
       if (fresh.cost > entry.cost ||
-          (!queue_.empty() && LaterInQueue()(freshEntry, queue_.top()))) {
+          (!queue_.empty() && LaterInQueue()(freshEntry, queue_.front()))) {
         enqueue(entry.pair, fresh);
         continue;
       }
