@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <vector>
 
 #include "boundary_smoothness.h"
@@ -31,7 +30,10 @@ struct ClusterPair {
   uint32_t version = 0;
   bool alive = true;
   double sharedLength = 0.0;  // relative to the bbox diagonal
-  std::vector<uint32_t> sharedEdges;
+  // The shared mesh edges, a linked list in sharedEdgeNodes_ (first to last, in the order they
+  // were added): joining two lists on a merge is O(1) and allocates nothing.
+  uint32_t firstSharedEdge = kNone;
+  uint32_t lastSharedEdge = kNone;
   // What the evaluation behind the queued entry of this `version` chose. Nothing that
   // evaluation read changes while the version stands (any merge of a or b re-pushes the pair),
   // so the merge reuses it instead of evaluating the pair a second time.
@@ -39,6 +41,11 @@ struct ClusterPair {
   PrimitiveType unionType = PrimitiveType::kPlane;
   uint32_t evaluatedAt = 0;  // merges done when the pair was last evaluated
   uint32_t other(uint32_t c) const { return c == a ? b : a; }
+};
+
+struct SharedEdgeNode {
+  uint32_t edge = 0;
+  uint32_t next = kNone;
 };
 
 struct MergeEvaluation {
@@ -110,6 +117,7 @@ class HierarchicalClustering {
   std::vector<double> edgeLength_;                         // relative to the diagonal
 
   std::vector<ClusterPair> pairs_;
+  std::vector<SharedEdgeNode> sharedEdgeNodes_;
   std::vector<std::vector<uint32_t>> pairsOfCluster_;
   std::vector<uint32_t> scratchPairOf_;  // cluster -> pair with the surviving cluster
   std::vector<uint32_t> lastChange_;     // cluster -> merges done when it last grew
@@ -149,9 +157,10 @@ void HierarchicalClustering::initialise() {
     for (uint32_t e : mesh_.faceEdges[f]) clusterBoundary_[f] += edgeLength_[e];
   }
 
-  // One pair per two faces sharing an edge (all pairs around a non-manifold edge).
-  std::unordered_map<uint64_t, uint32_t> pairOfFaces;
-  pairOfFaces.reserve(mesh_.edgeVertices.size() * 2);
+  // One pair per two faces sharing an edge (all pairs around a non-manifold edge). The pair of
+  // two faces is found among the few pairs of the first one (no hash map: its memory would
+  // set the peak of a large mesh).
+  sharedEdgeNodes_.reserve(mesh_.edgeVertices.size());
   for (uint32_t e = 0; e < mesh_.edgeVertices.size(); ++e) {
     const uint32_t begin = mesh_.edgeFaceOffsets[e], end = mesh_.edgeFaceOffsets[e + 1];
     for (uint32_t i = begin; i < end; ++i)
@@ -159,18 +168,27 @@ void HierarchicalClustering::initialise() {
         uint32_t f = mesh_.edgeFaceList[i], g = mesh_.edgeFaceList[j];
         if (f == g) continue;
         if (f > g) std::swap(f, g);
-        const uint64_t key = (static_cast<uint64_t>(f) << 32) | g;
-        auto [it, inserted] = pairOfFaces.try_emplace(key, static_cast<uint32_t>(pairs_.size()));
-        if (inserted) {
+        uint32_t pairIndex = kNone;
+        for (uint32_t p : pairsOfCluster_[f])
+          if (pairs_[p].b == g) pairIndex = p;
+        if (pairIndex == kNone) {
+          pairIndex = static_cast<uint32_t>(pairs_.size());
           ClusterPair pair;
           pair.a = f;
           pair.b = g;
-          pairs_.push_back(std::move(pair));
-          pairsOfCluster_[f].push_back(it->second);
-          pairsOfCluster_[g].push_back(it->second);
+          pairs_.push_back(pair);
+          pairsOfCluster_[f].push_back(pairIndex);
+          pairsOfCluster_[g].push_back(pairIndex);
         }
-        pairs_[it->second].sharedEdges.push_back(e);
-        pairs_[it->second].sharedLength += edgeLength_[e];
+        ClusterPair& pair = pairs_[pairIndex];
+        const uint32_t node = static_cast<uint32_t>(sharedEdgeNodes_.size());
+        sharedEdgeNodes_.push_back({e, kNone});
+        if (pair.lastSharedEdge == kNone)
+          pair.firstSharedEdge = node;
+        else
+          sharedEdgeNodes_[pair.lastSharedEdge].next = node;
+        pair.lastSharedEdge = node;
+        pair.sharedLength += edgeLength_[e];
       }
   }
   for (uint32_t p = 0; p < pairs_.size(); ++p) push(p);
@@ -184,8 +202,8 @@ double HierarchicalClustering::smoothnessChange(const ClusterPair& pair) const {
   double change = 0.0;
   uint32_t visited[64];
   int visitedCount = 0;
-  for (uint32_t e : pair.sharedEdges) {
-    for (uint32_t v : mesh_.edgeVertices[e]) {
+  for (uint32_t n = pair.firstSharedEdge; n != kNone; n = sharedEdgeNodes_[n].next) {
+    for (uint32_t v : mesh_.edgeVertices[sharedEdgeNodes_[n].edge]) {
       bool seen = false;
       for (int k = 0; k < visitedCount && !seen; ++k) seen = visited[k] == v;
       if (seen) continue;
@@ -309,13 +327,18 @@ void HierarchicalClustering::merge(uint32_t pairIndex, const MergeEvaluation& ev
     const uint32_t existing = scratchPairOf_[neighbour];
     if (existing != kNone) {
       ClusterPair& target = pairs_[existing];
-      target.sharedEdges.insert(target.sharedEdges.end(), moving.sharedEdges.begin(),
-                                moving.sharedEdges.end());
+      if (moving.firstSharedEdge != kNone) {
+        if (target.lastSharedEdge == kNone)
+          target.firstSharedEdge = moving.firstSharedEdge;
+        else
+          sharedEdgeNodes_[target.lastSharedEdge].next = moving.firstSharedEdge;
+        target.lastSharedEdge = moving.lastSharedEdge;
+      }
       target.sharedLength += moving.sharedLength;
       touchedPairs_.push_back(existing);
       moving.alive = false;
       --alivePairs_;
-      moving.sharedEdges = {};
+      moving.firstSharedEdge = moving.lastSharedEdge = kNone;
       detachPair(neighbour, p);
     } else {
       if (moving.a == gone)
