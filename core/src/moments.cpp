@@ -32,28 +32,52 @@ void PositionMoments::add(const PositionMoments& other) {
   for (int e = 0; e < 15; ++e) s4[e] += other.s4[e];
 }
 
+namespace {
+
+// One entry of the shifted 3rd and 4th orders (binomial expansion of Σw·Π(q_i - t_i) over every
+// subset of the multi-index). Templates so that every index is a compile-time constant: the
+// compiler then reads the moments straight from their slots (speed; the arithmetic, and so
+// every bit of the result, is that of the loop it replaces).
+template <int I, int J, int K>
+inline double shiftedThird(const PositionMoments& m, const Eigen::Vector3d& t) {
+  constexpr int e = kSymmetricTables.order3[(I * 3 + J) * 3 + K];
+  return m.s3[e] - t[I] * m.s2(J, K) - t[J] * m.s2(I, K) - t[K] * m.s2(I, J) +
+         t[I] * t[J] * m.s1[K] + t[I] * t[K] * m.s1[J] + t[J] * t[K] * m.s1[I] -
+         t[I] * t[J] * t[K] * m.s0;
+}
+
+template <int I, int J, int K, int L>
+inline double shiftedFourth(const PositionMoments& m, const Eigen::Vector3d& t) {
+  constexpr int e = kSymmetricTables.order4[((I * 3 + J) * 3 + K) * 3 + L];
+  return m.s4[e] - t[I] * m.third(J, K, L) - t[J] * m.third(I, K, L) - t[K] * m.third(I, J, L) -
+         t[L] * m.third(I, J, K) + t[I] * t[J] * m.s2(K, L) + t[I] * t[K] * m.s2(J, L) +
+         t[I] * t[L] * m.s2(J, K) + t[J] * t[K] * m.s2(I, L) + t[J] * t[L] * m.s2(I, K) +
+         t[K] * t[L] * m.s2(I, J) - t[I] * t[J] * t[K] * m.s1[L] - t[I] * t[J] * t[L] * m.s1[K] -
+         t[I] * t[K] * t[L] * m.s1[J] - t[J] * t[K] * t[L] * m.s1[I] +
+         t[I] * t[J] * t[K] * t[L] * m.s0;
+}
+
+}  // namespace
+
 PositionMoments PositionMoments::shifted(const Eigen::Vector3d& t) const {
-  // Binomial expansion of Σw·Π(q_i - t_i) over every subset of the multi-index.
-  const auto& index = kSymmetricTables;
   PositionMoments out;
   out.s0 = s0;
   out.s1 = s1 - t * s0;
   out.s2 = s2 - t * s1.transpose() - s1 * t.transpose() + s0 * t * t.transpose();
-  for (int e = 0; e < 10; ++e) {
-    const int i = index.entries3[e][0], j = index.entries3[e][1], k = index.entries3[e][2];
-    out.s3[e] = s3[e] - t[i] * s2(j, k) - t[j] * s2(i, k) - t[k] * s2(i, j) + t[i] * t[j] * s1[k] +
-                t[i] * t[k] * s1[j] + t[j] * t[k] * s1[i] - t[i] * t[j] * t[k] * s0;
-  }
-  for (int e = 0; e < 15; ++e) {
-    const int i = index.entries4[e][0], j = index.entries4[e][1], k = index.entries4[e][2],
-              l = index.entries4[e][3];
-    out.s4[e] = s4[e] - t[i] * third(j, k, l) - t[j] * third(i, k, l) - t[k] * third(i, j, l) -
-                t[l] * third(i, j, k) + t[i] * t[j] * s2(k, l) + t[i] * t[k] * s2(j, l) +
-                t[i] * t[l] * s2(j, k) + t[j] * t[k] * s2(i, l) + t[j] * t[l] * s2(i, k) +
-                t[k] * t[l] * s2(i, j) - t[i] * t[j] * t[k] * s1[l] - t[i] * t[j] * t[l] * s1[k] -
-                t[i] * t[k] * t[l] * s1[j] - t[j] * t[k] * t[l] * s1[i] +
-                t[i] * t[j] * t[k] * t[l] * s0;
-  }
+  // Entries in the order of kSymmetricTables.entries3/entries4 (sorted multi-indices).
+  out.s3 = {shiftedThird<0, 0, 0>(*this, t), shiftedThird<0, 0, 1>(*this, t),
+            shiftedThird<0, 0, 2>(*this, t), shiftedThird<0, 1, 1>(*this, t),
+            shiftedThird<0, 1, 2>(*this, t), shiftedThird<0, 2, 2>(*this, t),
+            shiftedThird<1, 1, 1>(*this, t), shiftedThird<1, 1, 2>(*this, t),
+            shiftedThird<1, 2, 2>(*this, t), shiftedThird<2, 2, 2>(*this, t)};
+  out.s4 = {shiftedFourth<0, 0, 0, 0>(*this, t), shiftedFourth<0, 0, 0, 1>(*this, t),
+            shiftedFourth<0, 0, 0, 2>(*this, t), shiftedFourth<0, 0, 1, 1>(*this, t),
+            shiftedFourth<0, 0, 1, 2>(*this, t), shiftedFourth<0, 0, 2, 2>(*this, t),
+            shiftedFourth<0, 1, 1, 1>(*this, t), shiftedFourth<0, 1, 1, 2>(*this, t),
+            shiftedFourth<0, 1, 2, 2>(*this, t), shiftedFourth<0, 2, 2, 2>(*this, t),
+            shiftedFourth<1, 1, 1, 1>(*this, t), shiftedFourth<1, 1, 1, 2>(*this, t),
+            shiftedFourth<1, 1, 2, 2>(*this, t), shiftedFourth<1, 2, 2, 2>(*this, t),
+            shiftedFourth<2, 2, 2, 2>(*this, t)};
   return out;
 }
 
