@@ -37,6 +37,7 @@ class ConeFitter final : public PrimitiveFitter {
 
     // Tangent planes meet at the apex; a near-singular system means parallel-ish planes
     // (a cylinder) and no apex.
+    if (nm.smallestEigenvalueClearlyBelow(fit_limits::kMinApexConditioning)) return result;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> secondEigen(normalSecond);
     if (secondEigen.eigenvalues()[0] < fit_limits::kMinApexConditioning) return result;
     const Eigen::Vector3d apex = nm.n2.ldlt().solve(nm.tangentOffset);

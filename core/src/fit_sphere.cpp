@@ -25,6 +25,8 @@ class SphereFitter final : public PrimitiveFitter {
     const double spreadBound = nm.middleSpreadUpperBound();
     if (spreadBound >= 0.0 && spreadBound < 0.999 * fit_limits::kMinNormalSpread) return result;
     // Normals must spread in two directions: a sphere patch is curved both ways.
+    // Speed: a cluster curved one way only (λ0 ≈ 0) is rejected without the eigen-solver.
+    if (nm.smallestEigenvalueClearlyBelow(fit_limits::kMinNormalSpread)) return result;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> normalEigen(nm.n2 / nm.area);
     if (normalEigen.eigenvalues()[1] < fit_limits::kMinNormalSpread ||
         normalEigen.eigenvalues()[0] < fit_limits::kMinNormalSpread)

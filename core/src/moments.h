@@ -135,6 +135,21 @@ struct NormalMoments {
     const Eigen::Vector3d v = n1 / norm;
     return (n2.trace() - v.dot(n2 * v)) / area;
   }
+
+  /// True when the smallest eigenvalue of n2/area is certainly below `x` (> 0): the
+  /// characteristic polynomial p(x) = (x-λ0)(x-λ1)(x-λ2) is positive only when λ0 < x < λ1 or
+  /// x > λ2. The margin 1e-13 is far above the round-off of p (~1e-20) and of a 3x3 eigen-solver
+  /// (~1e-16), and since λ1, λ2 <= 1, p(x) > 1e-13 means x - λ0 > 1e-13: an eigen-solver gives
+  /// the same answer. False says nothing (ask the eigen-solver).
+  bool smallestEigenvalueClearlyBelow(double x) const {
+    if (!(area > 0.0)) return false;
+    const Eigen::Matrix3d m = n2 / area;
+    const double trace = m.trace();
+    const double minors = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0) + m(0, 0) * m(2, 2) -
+                          m(0, 2) * m(2, 0) + m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1);
+    const double p = ((x - trace) * x + minors) * x - m.determinant();
+    return p > 1e-13;
+  }
 };
 
 }  // namespace primseg
