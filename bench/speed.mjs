@@ -39,7 +39,7 @@ async function wasmCase(wasmDir, file, recut) {
   const primseg = await loadPrimseg(createModule, {
     wasmBinary: fs.readFileSync(path.join(wasmDir, 'primseg_wasm.wasm')),
   });
-  const session = new primseg.PrimsegSession(primseg.module);
+  const session = primseg.createSession();
   const t0 = performance.now();
   const bytes = fs.readFileSync(file);
   const mesh = session.loadMesh(bytes, path.basename(file));
@@ -259,7 +259,11 @@ if (write) {
     const rest = text.slice(start + 1);
     const next = rest.search(/^## /m);
     const end = next >= 0 ? start + 1 + next : text.length;
-    text = text.slice(0, start) + section + '\n' + text.slice(end);
+    // The hand-written notes (### Profile and changes ...) stay below the new table.
+    const old = text.slice(start, end);
+    const notesAt = old.search(/^### Profile and changes/m);
+    const notes = notesAt >= 0 ? old.slice(notesAt).replace(/\s*$/, '\n') : '';
+    text = text.slice(0, start) + section + '\n' + notes + (notes ? '\n' : '') + text.slice(end);
   } else {
     text = text.replace(/\s*$/, '\n\n') + section;
   }
