@@ -15,7 +15,7 @@ namespace {
 
 /// At most this many points per cluster drive the nonlinear refit (a deterministic stride);
 /// all points are still measured afterwards.
-constexpr size_t kMaxRefitPoints = 4000;
+constexpr size_t kMaxRefitPoints = 2000;
 
 /// Adds face `f`'s quadrature samples (the rule of ClusterStats::ofFace) straight to `stats`,
 /// relative to its anchor: one pass over the faces of a cut, no per-face re-anchoring.
@@ -77,9 +77,11 @@ std::vector<std::vector<uint32_t>> verticesOfClusters(const Mesh& mesh,
 constexpr size_t kMaxTypeDecisionPoints = 300;
 /// Levenberg–Marquardt iterations for ranking the alternative types.
 constexpr int kTypeDecisionIterations = 12;
-/// Clusters fitting their recorded primitive this well (RMS relative to the diagonal) are
-/// exact; no other type can do better.
-constexpr double kExactRms = 1e-7;
+/// The final refit starts from the ranked fit, already close: a few more iterations suffice.
+constexpr int kFinalRefitIterations = 8;
+/// Clusters fitting their recorded primitive this well (RMS relative to the diagonal: the
+/// level of a fine tessellation) keep its type without trying the others.
+constexpr double kExactRms = 1e-5;
 
 /// The undesired cases of eq. 5, checked again after the refit moved the parameters.
 bool isDesired(const Primitive& p, const std::vector<Eigen::Vector3d>& points) {
@@ -209,7 +211,8 @@ Segmentation finishSegmentation(const Mesh& mesh, const NormalizedFrame& frame,
       centroids.push_back(frame.toNormalized(
           (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0));
     }
-    Primitive primitive = refitPrimitive(decideType(fits[c], points, centroids), points);
+    Primitive primitive =
+        refitPrimitive(decideType(fits[c], points, centroids), points, kFinalRefitIterations);
 
     Cluster& cluster = result.clusters[c];
     cluster.id = static_cast<uint32_t>(c);
