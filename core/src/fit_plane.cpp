@@ -24,7 +24,12 @@ class PlaneFitter final : public PrimitiveFitter {
     }
     const Eigen::Vector3d mean = m.s1 / m.s0;
     const Eigen::Matrix3d covariance = m.s2 / m.s0 - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    // Speed: the closed-form 3x3 solver (the plane is fitted for every candidate merge). Its
+    // smallest eigenvalue is accurate to round-off of the largest one, far below the
+    // zero-increase level of merge_cost.h; labels differ from the iterative solver only on
+    // ill-posed near-ties, and bench/quality did not drop (bench/RESULTS.md, Speed notes).
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(covariance);
     Eigen::Vector3d normal = eigen.eigenvectors().col(0);
     if (normal.dot(stats.normals.n1) < 0.0) normal = -normal;
     result.errorSum = std::max(0.0, eigen.eigenvalues()[0]) * m.s0;
