@@ -17,30 +17,6 @@ namespace {
 /// all points are still measured afterwards.
 constexpr size_t kMaxRefitPoints = 2000;
 
-/// Adds face `f`'s quadrature samples (the rule of ClusterStats::ofFace) straight to `stats`,
-/// relative to its anchor: one pass over the faces of a cut, no per-face re-anchoring.
-void addFaceSamples(const Mesh& mesh, uint32_t f, const NormalizedFrame& frame,
-                    ClusterStats& stats) {
-  ++stats.faceCount;
-  if (mesh.faceIsDegenerate[f]) return;
-  const Triangle& t = mesh.faces[f];
-  const Eigen::Vector3d a = frame.toNormalized(mesh.vertices[t[0]]) - stats.anchor;
-  const Eigen::Vector3d b = frame.toNormalized(mesh.vertices[t[1]]) - stats.anchor;
-  const Eigen::Vector3d c = frame.toNormalized(mesh.vertices[t[2]]) - stats.anchor;
-  const double area = 0.5 * (b - a).cross(c - a).norm();
-  if (!(area > 0.0)) return;
-  const Eigen::Vector3d centroid = (a + b + c) / 3.0;
-  const double wVertex = area / 20.0, wMid = area * 2.0 / 15.0, wCentre = area * 9.0 / 20.0;
-  stats.positions.addPoint(a, wVertex);
-  stats.positions.addPoint(b, wVertex);
-  stats.positions.addPoint(c, wVertex);
-  stats.positions.addPoint(0.5 * (a + b), wMid);
-  stats.positions.addPoint(0.5 * (b + c), wMid);
-  stats.positions.addPoint(0.5 * (c + a), wMid);
-  stats.positions.addPoint(centroid, wCentre);
-  stats.normals.addFace(mesh.faceNormals[f], centroid, area);
-}
-
 /// A cone of small half-angle sharing the cylinder's axis and its radius at `cylinder.point`,
 /// opening towards `sign`·axis.
 Primitive coneAround(const Primitive& cylinder, double sign) {
@@ -157,7 +133,7 @@ std::vector<ClusterFits> fitClusterPrimitives(const Mesh& mesh, const Normalized
       stats[c] = ClusterStats::ofFace(mesh, f, frame);
       started[c] = true;
     } else {
-      addFaceSamples(mesh, f, frame, stats[c]);
+      stats[c].addFace(mesh, f, frame);
     }
   }
   std::vector<ClusterFits> fits(clusterCount);

@@ -14,28 +14,36 @@ NormalizedFrame NormalizedFrame::ofMesh(const Mesh& mesh) {
 
 ClusterStats ClusterStats::ofFace(const Mesh& mesh, uint32_t face, const NormalizedFrame& frame) {
   ClusterStats stats;
-  stats.faceCount = 1;
   const Triangle& t = mesh.faces[face];
-  const Eigen::Vector3d a = frame.toNormalized(mesh.vertices[t[0]]);
-  const Eigen::Vector3d b = frame.toNormalized(mesh.vertices[t[1]]);
-  const Eigen::Vector3d c = frame.toNormalized(mesh.vertices[t[2]]);
-  const Eigen::Vector3d centroid = (a + b + c) / 3.0;
-  stats.anchor = centroid;
+  stats.anchor =
+      (frame.toNormalized(mesh.vertices[t[0]]) + frame.toNormalized(mesh.vertices[t[1]]) +
+       frame.toNormalized(mesh.vertices[t[2]])) /
+      3.0;
+  stats.addFace(mesh, face, frame);
+  return stats;
+}
+
+void ClusterStats::addFace(const Mesh& mesh, uint32_t face, const NormalizedFrame& frame) {
+  ++faceCount;
+  if (mesh.faceIsDegenerate[face]) return;
+  const Triangle& t = mesh.faces[face];
+  const Eigen::Vector3d a = frame.toNormalized(mesh.vertices[t[0]]) - anchor;
+  const Eigen::Vector3d b = frame.toNormalized(mesh.vertices[t[1]]) - anchor;
+  const Eigen::Vector3d c = frame.toNormalized(mesh.vertices[t[2]]) - anchor;
   const double area = 0.5 * (b - a).cross(c - a).norm();
-  if (area <= 0.0 || mesh.faceIsDegenerate[face]) return stats;
+  if (!(area > 0.0)) return;
   // Degree-3 rule: vertices 1/20, edge midpoints 2/15, barycentre 9/20 of the area (eq. 3's
   // samples, weighted so the sums are integrals over the surface).
-  const Eigen::Vector3d qa = a - centroid, qb = b - centroid, qc = c - centroid;
+  const Eigen::Vector3d centroid = (a + b + c) / 3.0;
   const double wVertex = area / 20.0, wMid = area * 2.0 / 15.0, wCentre = area * 9.0 / 20.0;
-  stats.positions.addPoint(qa, wVertex);
-  stats.positions.addPoint(qb, wVertex);
-  stats.positions.addPoint(qc, wVertex);
-  stats.positions.addPoint(0.5 * (qa + qb), wMid);
-  stats.positions.addPoint(0.5 * (qb + qc), wMid);
-  stats.positions.addPoint(0.5 * (qc + qa), wMid);
-  stats.positions.addPoint(Eigen::Vector3d::Zero(), wCentre);
-  stats.normals.addFace(mesh.faceNormals[face], Eigen::Vector3d::Zero(), area);
-  return stats;
+  positions.addPoint(a, wVertex);
+  positions.addPoint(b, wVertex);
+  positions.addPoint(c, wVertex);
+  positions.addPoint(0.5 * (a + b), wMid);
+  positions.addPoint(0.5 * (b + c), wMid);
+  positions.addPoint(0.5 * (c + a), wMid);
+  positions.addPoint(centroid, wCentre);
+  normals.addFace(mesh.faceNormals[face], centroid, area);
 }
 
 void ClusterStats::absorb(const ClusterStats& other) {

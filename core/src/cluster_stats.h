@@ -31,6 +31,10 @@ struct ClusterStats {
   /// Statistics of one face (7-point quadrature, exact for cubics over the triangle).
   static ClusterStats ofFace(const Mesh& mesh, uint32_t face, const NormalizedFrame& frame);
 
+  /// Adds one face's samples straight to these sums, relative to the current anchor (no
+  /// re-anchoring: for summing many faces into one cluster in a single pass).
+  void addFace(const Mesh& mesh, uint32_t face, const NormalizedFrame& frame);
+
   /// Add `other` (re-anchored onto this cluster's anchor).
   void absorb(const ClusterStats& other);
   /// The union of two clusters, anchored at the anchor of the one with more faces.
