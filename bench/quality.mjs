@@ -47,8 +47,9 @@ if (!fs.existsSync(binary)) {
 function findLabelledMeshes(dir) {
   const found = [];
   const walk = (d) => {
-    for (const entry of fs.readdirSync(d, { withFileTypes: true }).sort((a, b) =>
-      a.name.localeCompare(b.name))) {
+    for (const entry of fs
+      .readdirSync(d, { withFileTypes: true })
+      .sort((a, b) => a.name.localeCompare(b.name))) {
       const full = path.join(d, entry.name);
       if (entry.isDirectory()) {
         walk(full);
@@ -90,7 +91,9 @@ function runEval(pair, modeArgs) {
 }
 
 const fmt = (value, digits = 3) =>
-  value === null || value === undefined || Number.isNaN(value) ? '—' : Number(value).toFixed(digits);
+  value === null || value === undefined || Number.isNaN(value)
+    ? '—'
+    : Number(value).toFixed(digits);
 const fmtSci = (value) =>
   value === null || value === undefined ? '—' : Number(value).toExponential(1);
 const mean = (values) => {
@@ -115,8 +118,18 @@ for (const pair of pairs) {
 }
 
 const header = [
-  'mesh', 'faces', 'GT segs', 'mIoU oracle', 'type acc (segs)', 'type acc (area)', 'mIoU auto',
-  'count auto / GT', 'B/D', 'rms/diag', 'max/diag', 'seconds (oracle, auto)',
+  'mesh',
+  'faces',
+  'GT segs',
+  'mIoU oracle',
+  'type acc (segs)',
+  'type acc (area)',
+  'mIoU auto',
+  'count auto / GT',
+  'B/D',
+  'rms/diag',
+  'max/diag',
+  'seconds (oracle, auto)',
 ];
 const table = [header];
 const errors = [];
@@ -141,9 +154,16 @@ for (const { name, oracle, auto } of rows) {
 }
 const good = (key, mode) => rows.map((r) => (r[mode].error ? null : r[mode][key]));
 const countErrors = rows.map((r) =>
-  r.auto.error || !r.auto.truth_segments ? null : Math.abs(r.auto.clusters / r.auto.truth_segments - 1));
-const within20 = rows.filter((r) => !r.auto.error && r.auto.truth_segments &&
-  Math.abs(r.auto.clusters / r.auto.truth_segments - 1) <= 0.2).length;
+  r.auto.error || !r.auto.truth_segments
+    ? null
+    : Math.abs(r.auto.clusters / r.auto.truth_segments - 1),
+);
+const within20 = rows.filter(
+  (r) =>
+    !r.auto.error &&
+    r.auto.truth_segments &&
+    Math.abs(r.auto.clusters / r.auto.truth_segments - 1) <= 0.2,
+).length;
 const means = {
   miouOracle: mean(good('seg_miou', 'oracle')),
   typeSegs: mean(good('type_acc_segments', 'oracle')),
@@ -157,20 +177,42 @@ const means = {
   secondsAuto: mean(good('seconds', 'auto')),
 };
 table.push([
-  `**mean** (${rows.length} meshes)`, '', '', fmt(means.miouOracle), fmt(means.typeSegs),
-  fmt(means.typeArea), fmt(means.miouAuto),
+  `**mean** (${rows.length} meshes)`,
+  '',
+  '',
+  fmt(means.miouOracle),
+  fmt(means.typeSegs),
+  fmt(means.typeArea),
+  fmt(means.miouAuto),
   `mean deviation ${fmt(means.countError === null ? null : 100 * means.countError, 0)} %, ${within20}/${rows.length} within ±20 %`,
-  fmt(means.bd, 2), fmtSci(means.rms), fmtSci(means.max),
+  fmt(means.bd, 2),
+  fmtSci(means.rms),
+  fmtSci(means.max),
   `${fmt(means.secondsOracle, 2)}, ${fmt(means.secondsAuto, 2)}`,
 ]);
-table.push(['target', '', '', '≥ 0.90', '≥ 0.95', '≥ 0.97', '≥ 0.85', 'within ±20 %', '', '', '', '']);
+table.push([
+  'target',
+  '',
+  '',
+  '≥ 0.90',
+  '≥ 0.95',
+  '≥ 0.97',
+  '≥ 0.85',
+  'within ±20 %',
+  '',
+  '',
+  '',
+  '',
+]);
 
 function markdown(t) {
   const line = (cells) => `| ${cells.join(' | ')} |`;
   return [line(t[0]), line(t[0].map(() => '---')), ...t.slice(1).map(line)].join('\n');
 }
 function plain(t) {
-  const widths = t[0].map((_, c) => Math.max(...t.map((r) => String(r[c]).replace(/\*/g, '').length)));
+  const widths = t[0].map((_, c) =>
+    Math.max(...t.map((r) => String(r[c]).replace(/\*/g, '').length)),
+  );
   return t
     .map((r) => r.map((cell, c) => String(cell).replace(/\*/g, '').padEnd(widths[c])).join('  '))
     .join('\n');
@@ -199,9 +241,12 @@ if (write) {
   let commit = '';
   const git = spawnSync('git', ['-C', repo, 'rev-parse', '--short', 'HEAD'], { encoding: 'utf8' });
   if (git.status === 0) commit = git.stdout.trim();
-  const command = [...(process.env.PRIMSEG_BIN ? [`PRIMSEG_BIN=${path.relative(repo, binary)}`] : []),
-    'bench/quality', ...ownArgs.filter((a) => a !== '--write'),
-    ...(extraEvalArgs.length ? ['--', ...extraEvalArgs] : [])].join(' ');
+  const command = [
+    ...(process.env.PRIMSEG_BIN ? [`PRIMSEG_BIN=${path.relative(repo, binary)}`] : []),
+    'bench/quality',
+    ...ownArgs.filter((a) => a !== '--write'),
+    ...(extraEvalArgs.length ? ['--', ...extraEvalArgs] : []),
+  ].join(' ');
   const section = [
     '## Quality',
     '',
@@ -220,7 +265,9 @@ if (write) {
     ...(errors.length ? ['Errors:', '', ...errors.map((e) => `- ${e}`), ''] : []),
   ].join('\n');
   const resultsPath = path.join(repo, 'bench', 'RESULTS.md');
-  let text = fs.existsSync(resultsPath) ? fs.readFileSync(resultsPath, 'utf8') : '# Benchmark results\n\n';
+  let text = fs.existsSync(resultsPath)
+    ? fs.readFileSync(resultsPath, 'utf8')
+    : '# Benchmark results\n\n';
   const start = text.search(/^## Quality\s*$/m);
   if (start >= 0) {
     const rest = text.slice(start + 1);
@@ -231,6 +278,8 @@ if (write) {
     text = text.replace(/\s*$/, '\n\n') + section;
   }
   fs.writeFileSync(resultsPath, text.replace(/\s*$/, '\n'));
-  console.log(`\nbench/quality: wrote the Quality section of ${path.relative(process.cwd(), resultsPath)}`);
+  console.log(
+    `\nbench/quality: wrote the Quality section of ${path.relative(process.cwd(), resultsPath)}`,
+  );
 }
 process.exit(errors.length ? 1 : 0);

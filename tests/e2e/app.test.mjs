@@ -18,7 +18,9 @@ const pageErrors = [];
 
 async function waitForReady(predicateText) {
   await page.waitForFunction(
-    (text) => document.body.dataset.state === 'ready' && document.querySelector('#status').textContent.includes(text),
+    (text) =>
+      document.body.dataset.state === 'ready' &&
+      document.querySelector('#status').textContent.includes(text),
     predicateText,
     { timeout: TIMEOUT },
   );
@@ -35,8 +37,14 @@ async function screenshot(name) {
 }
 
 before(async () => {
-  assert.ok(fs.existsSync(path.join(appDir, 'index.html')), `no built app in ${appDir}: run scripts/build-web.sh`);
-  assert.ok(fs.existsSync(path.join(appDir, 'wasm', 'primseg_wasm.wasm')), 'the built app has no wasm module');
+  assert.ok(
+    fs.existsSync(path.join(appDir, 'index.html')),
+    `no built app in ${appDir}: run scripts/build-web.sh`,
+  );
+  assert.ok(
+    fs.existsSync(path.join(appDir, 'wasm', 'primseg_wasm.wasm')),
+    'the built app has no wasm module',
+  );
   server = await serveStatic(appDir);
   browser = await launchBrowser();
   page = await browser.context.newPage();
@@ -61,7 +69,9 @@ test('the page opens with the sample segmented, clusters listed and drawn', asyn
 
 test('a file given to the file input is segmented, with progress shown', async () => {
   await page.setInputFiles('[data-testid=file-input]', path.join(samples, 'cgal', 'fandisk.off'));
-  await page.waitForFunction(() => document.body.dataset.state === 'busy', null, { timeout: TIMEOUT });
+  await page.waitForFunction(() => document.body.dataset.state === 'busy', null, {
+    timeout: TIMEOUT,
+  });
   await waitForReady('fandisk.off');
   assert.ok(await page.locator('[data-testid=progress]').isHidden());
   const count = await clusterCount();
@@ -74,13 +84,17 @@ test('a file given to the file input is segmented, with progress shown', async (
 });
 
 test('a synthetic drop of an STL file is segmented', async () => {
-  const bytes = fs.readFileSync(path.join(samples, 'trimesh', 'featuretype.STL')).toString('base64');
+  const bytes = fs
+    .readFileSync(path.join(samples, 'trimesh', 'featuretype.STL'))
+    .toString('base64');
   await page.evaluate((base64) => {
     const binary = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
     const transfer = new DataTransfer();
     transfer.items.add(new File([binary], 'featuretype.STL', { type: 'model/stl' }));
     for (const type of ['dragenter', 'dragover', 'drop']) {
-      document.body.dispatchEvent(new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true }));
+      document.body.dispatchEvent(
+        new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true }),
+      );
     }
   }, bytes);
   await waitForReady('featuretype.STL');
@@ -98,7 +112,11 @@ test('the slider re-cuts the merge tree and the list follows', async () => {
     input.value = String(value);
     input.dispatchEvent(new Event('input', { bubbles: true }));
   }, target);
-  await page.waitForFunction((value) => document.body.dataset.clusterCount === String(value), target, { timeout: TIMEOUT });
+  await page.waitForFunction(
+    (value) => document.body.dataset.clusterCount === String(value),
+    target,
+    { timeout: TIMEOUT },
+  );
   assert.equal(await clusterCount(), target);
   assert.equal(await page.locator('[data-testid=cluster-list] tbody tr').count(), target);
   assert.match(await page.locator('#status').textContent(), /re-cut in/);
@@ -116,13 +134,24 @@ test('clicking on the mesh selects the cluster under the pointer', async () => {
   const box = await page.locator('canvas.primseg-canvas').boundingBox();
   // Try a few points around the centre until one hits the mesh.
   let selected = null;
-  for (const [fx, fy] of [[0.5, 0.5], [0.45, 0.55], [0.55, 0.45], [0.5, 0.4], [0.4, 0.5]]) {
+  for (const [fx, fy] of [
+    [0.5, 0.5],
+    [0.45, 0.55],
+    [0.55, 0.45],
+    [0.5, 0.4],
+    [0.4, 0.5],
+  ]) {
     await page.mouse.click(box.x + box.width * fx, box.y + box.height * fy);
     selected = await page.evaluate(() => window.primsegViewer.selected);
     if (selected !== null) break;
   }
   assert.notEqual(selected, null, 'no click on the canvas hit the mesh');
-  assert.equal(await page.locator('[data-testid=cluster-list] tbody tr.selected').getAttribute('data-cluster-id'), String(selected));
+  assert.equal(
+    await page
+      .locator('[data-testid=cluster-list] tbody tr.selected')
+      .getAttribute('data-cluster-id'),
+    String(selected),
+  );
   await page.locator('[data-testid=cluster-list] tbody tr.selected').click();
   assert.equal(await page.evaluate(() => window.primsegViewer.selected), null);
 });
@@ -142,19 +171,29 @@ test('the error view colours the mesh blue to red and shows a legend', async () 
 });
 
 test('JSON export has the CLI schema and matches the page', async () => {
-  const [download] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid=export-json]').click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.locator('[data-testid=export-json]').click(),
+  ]);
   const result = JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
   assert.equal(result.input.file, 'featuretype.STL');
   assert.equal(result.face_labels.length, result.input.faces);
   assert.equal(result.clusters.length, await clusterCount());
-  for (const key of ['version', 'bbox_diagonal', 'options', 'stats', 'timing']) assert.ok(key in result, key);
+  for (const key of ['version', 'bbox_diagonal', 'options', 'stats', 'timing'])
+    assert.ok(key in result, key);
   const max = Math.max(...result.face_labels);
   assert.equal(max, result.clusters.length - 1);
 
-  const [plyDownload] = await Promise.all([page.waitForEvent('download'), page.locator('[data-testid=export-ply]').click()]);
+  const [plyDownload] = await Promise.all([
+    page.waitForEvent('download'),
+    page.locator('[data-testid=export-ply]').click(),
+  ]);
   const ply = fs.readFileSync(await plyDownload.path());
   assert.equal(ply.subarray(0, 4).toString(), 'ply\n');
-  assert.match(ply.subarray(0, 400).toString('latin1'), new RegExp(`element face ${result.input.faces}`));
+  assert.match(
+    ply.subarray(0, 400).toString('latin1'),
+    new RegExp(`element face ${result.input.faces}`),
+  );
 });
 
 test('a broken file shows the core error and keeps the previous model', async () => {
@@ -163,14 +202,21 @@ test('a broken file shows the core error and keeps the previous model', async ()
   // A binary STL whose header promises 1000 triangles but holds none.
   const header = Buffer.alloc(84);
   header.writeUInt32LE(1000, 80);
-  await page.setInputFiles('[data-testid=file-input]', { name: 'broken.stl', mimeType: 'model/stl', buffer: header });
+  await page.setInputFiles('[data-testid=file-input]', {
+    name: 'broken.stl',
+    mimeType: 'model/stl',
+    buffer: header,
+  });
   await page.waitForSelector('[data-testid=error-message]:not([hidden])', { timeout: TIMEOUT });
   const message = await page.locator('[data-testid=error-message]').textContent();
   assert.match(message, /broken\.stl/);
   assert.equal(await clusterCount(), countBefore);
   assert.match(await page.locator('#status').textContent(), /featuretype\.STL is still shown/);
   const stats = await screenshot('04-broken-file');
-  assert.ok(stats.nonBackgroundFraction > 0.05, `the previous model vanished: ${JSON.stringify(stats)}`);
+  assert.ok(
+    stats.nonBackgroundFraction > 0.05,
+    `the previous model vanished: ${JSON.stringify(stats)}`,
+  );
   assert.ok(Math.abs(stats.nonBackgroundFraction - statsBefore.nonBackgroundFraction) < 0.02);
   // The tree of the previous model still answers the slider.
   const slider = page.locator('[data-testid=cluster-slider]');
@@ -179,16 +225,26 @@ test('a broken file shows the core error and keeps the previous model', async ()
     input.value = String(value);
     input.dispatchEvent(new Event('input', { bubbles: true }));
   }, target);
-  await page.waitForFunction((value) => document.body.dataset.clusterCount === String(value), target, { timeout: TIMEOUT });
+  await page.waitForFunction(
+    (value) => document.body.dataset.clusterCount === String(value),
+    target,
+    { timeout: TIMEOUT },
+  );
 });
 
 test('a second file mid-run cancels the first; the cancel button stops a run', async () => {
   await page.setInputFiles('[data-testid=file-input]', path.join(samples, 'cgal', 'fandisk.off'));
-  await page.waitForFunction(() => document.body.dataset.state === 'busy', null, { timeout: TIMEOUT });
+  await page.waitForFunction(() => document.body.dataset.state === 'busy', null, {
+    timeout: TIMEOUT,
+  });
   await page.setInputFiles('[data-testid=file-input]', path.join(samples, 'cgal', 'joint.off'));
   await waitForReady('joint.off');
   await page.waitForTimeout(2500);
-  assert.match(await page.locator('#status').textContent(), /joint\.off/, 'the first run came back after all');
+  assert.match(
+    await page.locator('#status').textContent(),
+    /joint\.off/,
+    'the first run came back after all',
+  );
 
   await page.setInputFiles('[data-testid=file-input]', path.join(samples, 'cgal', 'fandisk.off'));
   // The run takes about a second: click the moment it starts, without waiting for animations.
@@ -202,7 +258,11 @@ test('a second file mid-run cancels the first; the cancel button stops a run', a
     null,
     { timeout: TIMEOUT, polling: 10 },
   );
-  await page.waitForFunction(() => /Cancelled/.test(document.querySelector('#status').textContent), null, { timeout: TIMEOUT });
+  await page.waitForFunction(
+    () => /Cancelled/.test(document.querySelector('#status').textContent),
+    null,
+    { timeout: TIMEOUT },
+  );
   assert.ok(await page.locator('[data-testid=progress]').isHidden());
   // Whether the cancel came before or after fandisk's mesh was read decides which model is shown;
   // either way the page still works: segmenting again succeeds in a fresh worker.
@@ -221,7 +281,9 @@ test('the embedding page shows <primseg-viewer> with the requested cluster count
       new Promise((resolve) => {
         const element = document.querySelector('primseg-viewer');
         if (element.viewer && element.viewer.result) resolve(element.viewer.result.clusterCount);
-        element.addEventListener('primseg-result', (event) => resolve(event.detail.result.clusterCount));
+        element.addEventListener('primseg-result', (event) =>
+          resolve(event.detail.result.clusterCount),
+        );
       }),
   );
   assert.equal(count, 12);
@@ -235,7 +297,8 @@ test('the embedding page shows <primseg-viewer> with the requested cluster count
     context.drawImage(canvas, 0, 0, copy.width, copy.height);
     const { data } = context.getImageData(0, 0, copy.width, copy.height);
     const colours = new Set();
-    for (let i = 0; i < data.length; i += 4) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+    for (let i = 0; i < data.length; i += 4)
+      colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
     return colours.size;
   });
   assert.ok(stats > 20, `the embedded canvas looks blank (${stats} colours)`);

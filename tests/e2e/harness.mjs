@@ -30,12 +30,17 @@ export async function serveStatic(root) {
       response.writeHead(404).end('not found');
       return;
     }
-    response.writeHead(200, { 'content-type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream' });
+    response.writeHead(200, {
+      'content-type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
+    });
     fs.createReadStream(file).pipe(response);
   });
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   const { port } = server.address();
-  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((resolve) => server.close(resolve)) };
+  return {
+    url: `http://127.0.0.1:${port}/`,
+    close: () => new Promise((resolve) => server.close(resolve)),
+  };
 }
 
 const CHROMIUM = process.env.PRIMSEG_CHROMIUM || '/usr/bin/chromium';
@@ -93,7 +98,8 @@ export async function canvasStatistics(page) {
     for (let i = 0; i < data.length; i += 4) {
       const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
       colours.add(((r >> 3) << 10) | ((g >> 3) << 5) | (b >> 3));
-      const d = Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]);
+      const d =
+        Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]);
       if (d > 30) differing++;
       if (b > r + 60 && b > g) bluish++;
       if (r > b + 60 && r > g + 30) reddish++;

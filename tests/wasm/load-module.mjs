@@ -18,6 +18,8 @@ export async function loadWasm() {
   globalThis.require ??= createRequire(import.meta.url);
   globalThis.__dirname ??= wasmDir;
   const { default: createModule } = await import(pathToFileURL(jsPath).href);
-  const { loadPrimseg } = await import(pathToFileURL(path.join(repoRoot, 'web', 'src', 'primseg', 'primseg.js')).href);
+  const { loadPrimseg } = await import(
+    pathToFileURL(path.join(repoRoot, 'web', 'src', 'primseg', 'primseg.js')).href
+  );
   return loadPrimseg(createModule, { wasmBinary: fs.readFileSync(wasmPath) });
 }

@@ -11,16 +11,23 @@ import { loadWasm, repoRoot } from './load-module.mjs';
 
 const samplesDir = path.join(repoRoot, 'web', 'public', 'samples');
 const SAMPLES = ['cgal/joint.off', 'trimesh/featuretype.STL', 'cgal/fandisk.off'];
-const cli = process.env.PRIMSEG_CLI || path.join(repoRoot, process.env.PRIMSEG_BUILD_DIR || 'build', 'primseg');
+const cli =
+  process.env.PRIMSEG_CLI ||
+  path.join(repoRoot, process.env.PRIMSEG_BUILD_DIR || 'build', 'primseg');
 
 let primseg;
 let PrimsegError;
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'primseg-wasm-test-'));
 
 function runCli(sample, extraArgs) {
-  assert.ok(fs.existsSync(cli), `native CLI ${cli} missing: build it first (cmake --build build), or set PRIMSEG_CLI`);
+  assert.ok(
+    fs.existsSync(cli),
+    `native CLI ${cli} missing: build it first (cmake --build build), or set PRIMSEG_CLI`,
+  );
   const out = path.join(tmp, `${path.basename(sample)}-${extraArgs.join('_') || 'auto'}.json`);
-  execFileSync(cli, ['segment', path.join(samplesDir, sample), '--json', out, ...extraArgs], { stdio: 'pipe' });
+  execFileSync(cli, ['segment', path.join(samplesDir, sample), '--json', out, ...extraArgs], {
+    stdio: 'pipe',
+  });
   return JSON.parse(fs.readFileSync(out, 'utf8'));
 }
 
@@ -56,7 +63,10 @@ describe('same result as the native CLI', () => {
         for (let i = 0; i < result.clusters.length; i++) {
           assert.equal(result.clusters[i].faces, native.clusters[i].faces);
           const scale = Math.max(1e-12, native.bbox_diagonal);
-          assert.ok(Math.abs(result.clusters[i].rms - native.clusters[i].rms) <= 1e-6 * scale, `cluster ${i} rms`);
+          assert.ok(
+            Math.abs(result.clusters[i].rms - native.clusters[i].rms) <= 1e-6 * scale,
+            `cluster ${i} rms`,
+          );
         }
         const exported = JSON.parse(session.resultJson());
         assert.deepEqual(exported.face_labels, native.face_labels);
@@ -64,7 +74,10 @@ describe('same result as the native CLI', () => {
         assert.deepEqual(exported.options, native.options);
         const ply = session.coloredPly();
         assert.ok(ply instanceof Uint8Array);
-        assert.match(Buffer.from(ply.subarray(0, 300)).toString('latin1'), new RegExp(`element face ${mesh.faces}\\n`));
+        assert.match(
+          Buffer.from(ply.subarray(0, 300)).toString('latin1'),
+          new RegExp(`element face ${mesh.faces}\\n`),
+        );
       } finally {
         session.delete();
       }
@@ -104,9 +117,15 @@ describe('merge tree, options, progress and cancel', () => {
       assert.equal(tree.left.length, tree.faceCount - tree.minClusterCount);
       assert.ok(tree.cost instanceof Float32Array && tree.left instanceof Uint32Array);
       for (let i = 0; i < tree.left.length; i++) {
-        assert.ok(tree.left[i] < tree.faceCount + i && tree.right[i] < tree.faceCount + i, `step ${i} refers to a later node`);
+        assert.ok(
+          tree.left[i] < tree.faceCount + i && tree.right[i] < tree.faceCount + i,
+          `step ${i} refers to a later node`,
+        );
       }
-      assert.ok(tree.automaticClusterCount >= tree.minClusterCount && tree.automaticClusterCount <= tree.faceCount);
+      assert.ok(
+        tree.automaticClusterCount >= tree.minClusterCount &&
+          tree.automaticClusterCount <= tree.faceCount,
+      );
     } finally {
       session.delete();
     }
@@ -164,12 +183,31 @@ describe('typed errors for bad input', () => {
   test('bad bytes come back as PrimsegError with the core code and message', () => {
     const session = primseg.createSession();
     try {
-      expectError(() => session.loadMesh(new Uint8Array(0), 'empty.stl'), 'empty_file', /empty\.stl/);
+      expectError(
+        () => session.loadMesh(new Uint8Array(0), 'empty.stl'),
+        'empty_file',
+        /empty\.stl/,
+      );
       const header = new Uint8Array(84);
       new DataView(header.buffer).setUint32(80, 1000, true);
       expectError(() => session.loadMesh(header, 'short.stl'), 'truncated', /short\.stl/);
-      expectError(() => session.loadMesh(new TextEncoder().encode('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n'), 'bad-index.off'), 'index_out_of_range', /bad-index\.off/);
-      expectError(() => session.loadMesh(new TextEncoder().encode('v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n'), 'nan.obj'), 'non_finite_coordinate');
+      expectError(
+        () =>
+          session.loadMesh(
+            new TextEncoder().encode('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n'),
+            'bad-index.off',
+          ),
+        'index_out_of_range',
+        /bad-index\.off/,
+      );
+      expectError(
+        () =>
+          session.loadMesh(
+            new TextEncoder().encode('v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n'),
+            'nan.obj',
+          ),
+        'non_finite_coordinate',
+      );
       expectError(() => session.loadMesh(new Uint8Array([1, 2, 3]), 'mesh.xyz'), 'unknown_format');
       expectError(() => session.loadMesh('not bytes', 'x.stl'), 'invalid_option');
     } finally {

@@ -41,14 +41,20 @@ function currentOptions() {
     types: $$('input[name=type]:checked').map((input) => input.value),
     smoothness: $('#smoothness').checked,
   };
-  if (stop === 'clusters') options.clusterCount = Math.max(1, Math.round(Number($('#target-count').value) || 1));
+  if (stop === 'clusters')
+    options.clusterCount = Math.max(1, Math.round(Number($('#target-count').value) || 1));
   if (stop === 'error') options.maxError = Number($('#error-bound').value) || 0;
   return options;
 }
 
 // ---- formatting ---------------------------------------------------------------------------
 
-const fmt = (x) => (Number.isFinite(x) ? (Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(2) : x.toPrecision(3)) : '–');
+const fmt = (x) =>
+  Number.isFinite(x)
+    ? Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-3 && x !== 0)
+      ? x.toExponential(2)
+      : x.toPrecision(3)
+    : '–';
 // Distances below 1e-9 of the model's size are round-off of an exact fit: show them as 0.
 const fmtLength = (x) => {
   const diagonal = viewer.model && viewer.model.mesh ? viewer.model.mesh.bboxDiagonal : 1;
@@ -100,10 +106,12 @@ function renderClusterList(result) {
 }
 
 function renderSelection(clusterId) {
-  for (const row of ui.rows.children) row.classList.toggle('selected', Number(row.dataset.clusterId) === clusterId);
+  for (const row of ui.rows.children)
+    row.classList.toggle('selected', Number(row.dataset.clusterId) === clusterId);
   const result = viewer.result;
   if (clusterId === null || !result) {
-    ui.selection.innerHTML = '<span class="hint">Click a cluster in the list or on the mesh.</span>';
+    ui.selection.innerHTML =
+      '<span class="hint">Click a cluster in the list or on the mesh.</span>';
     return;
   }
   const cluster = result.clusters[clusterId];
@@ -117,7 +125,10 @@ function updateSlider(result) {
   const tree = result.tree;
   if (!tree) return;
   const min = Math.max(1, tree.minClusterCount);
-  const max = Math.max(min, Math.min(tree.faceCount, Math.max(60, 4 * tree.automaticClusterCount, result.clusterCount)));
+  const max = Math.max(
+    min,
+    Math.min(tree.faceCount, Math.max(60, 4 * tree.automaticClusterCount, result.clusterCount)),
+  );
   ui.slider.min = String(min);
   ui.slider.max = String(max);
   ui.slider.value = String(result.clusterCount);
@@ -175,8 +186,13 @@ viewer.addEventListener('result', (event) => {
   updateLegend();
   const byType = {};
   for (const cluster of result.clusters) byType[cluster.type] = (byType[cluster.type] || 0) + 1;
-  const summary = Object.entries(byType).map(([type, n]) => `${n} ${type}${n > 1 ? 's' : ''}`).join(', ');
-  const timing = result.cutSeconds !== undefined ? `re-cut in ${(result.cutSeconds * 1000).toFixed(1)} ms` : `${result.segmentSeconds.toFixed(2)} s`;
+  const summary = Object.entries(byType)
+    .map(([type, n]) => `${n} ${type}${n > 1 ? 's' : ''}`)
+    .join(', ');
+  const timing =
+    result.cutSeconds !== undefined
+      ? `re-cut in ${(result.cutSeconds * 1000).toFixed(1)} ms`
+      : `${result.segmentSeconds.toFixed(2)} s`;
   ui.status.textContent = `${fileName}: ${mesh.faces} faces → ${result.clusterCount} clusters (${summary}), ${timing}`;
   ui.exportJson.disabled = ui.exportPly.disabled = false;
   document.body.dataset.clusterCount = String(result.clusterCount);
@@ -188,11 +204,15 @@ viewer.addEventListener('error', (event) => {
   setState(viewer.result ? 'ready' : 'idle');
   document.body.dataset.lastError = event.detail.code;
   const failed = event.detail.fileName ? `Could not open ${event.detail.fileName}. ` : '';
-  ui.status.textContent = viewer.model ? `${failed}${viewer.model.fileName} is still shown.` : failed;
+  ui.status.textContent = viewer.model
+    ? `${failed}${viewer.model.fileName} is still shown.`
+    : failed;
 });
 
 viewer.addEventListener('cancelled', () => {
-  ui.status.textContent = viewer.model ? `Cancelled. ${viewer.model.fileName} is shown${viewer.result ? '' : ' unsegmented'}.` : 'Cancelled.';
+  ui.status.textContent = viewer.model
+    ? `Cancelled. ${viewer.model.fileName} is shown${viewer.result ? '' : ' unsegmented'}.`
+    : 'Cancelled.';
   ui.progress.hidden = true;
 });
 
@@ -283,9 +303,13 @@ for (const input of $$('input[name=view]')) {
     updateLegend();
   });
 }
-$('#wireframe').addEventListener('change', (event) => viewer.setView({ wireframe: event.target.checked }));
+$('#wireframe').addEventListener('change', (event) =>
+  viewer.setView({ wireframe: event.target.checked }),
+);
 for (const input of $$('input[name=overlay]')) {
-  input.addEventListener('change', () => viewer.setView({ overlays: { [input.value]: input.checked } }));
+  input.addEventListener('change', () =>
+    viewer.setView({ overlays: { [input.value]: input.checked } }),
+  );
 }
 $('#axes').addEventListener('change', (event) => viewer.setView({ axes: event.target.checked }));
 $('#fit-button').addEventListener('click', () => viewer.fitView());
@@ -345,7 +369,11 @@ async function initSamples() {
   });
   // ?sample=URL picks the first model; ?sample= (empty) starts with none.
   const params = new URLSearchParams(location.search);
-  const initial = params.has('sample') ? params.get('sample') : samples.length ? samples[0].url : '';
+  const initial = params.has('sample')
+    ? params.get('sample')
+    : samples.length
+      ? samples[0].url
+      : '';
   if (initial) {
     select.value = samples.some((s) => s.url === initial) ? initial : '';
     viewer.loadUrl(new URL(initial, location.href).href, currentOptions()).catch(() => {});

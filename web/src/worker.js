@@ -64,7 +64,11 @@ async function handle(message) {
       const module = await import(/* @vite-ignore */ message.wasmUrl);
       const wasmBinaryUrl = new URL('primseg_wasm.wasm', message.wasmUrl).href;
       const response = await fetch(wasmBinaryUrl);
-      if (!response.ok) throw new PrimsegError('wasm_unavailable', `cannot load ${wasmBinaryUrl} (HTTP ${response.status})`);
+      if (!response.ok)
+        throw new PrimsegError(
+          'wasm_unavailable',
+          `cannot load ${wasmBinaryUrl} (HTTP ${response.status})`,
+        );
       const wasmBinary = await response.arrayBuffer();
       primseg = await loadPrimseg(module.default, { wasmBinary });
       session = primseg.createSession();

@@ -42,21 +42,25 @@ export function normalizeOptions(options = {}) {
     throw new PrimsegError('invalid_option', message);
   };
   if (options.stop !== undefined) {
-    if (!STOP_RULES.includes(options.stop)) fail(`option stop: '${options.stop}' is not one of ${STOP_RULES.join(', ')}`);
+    if (!STOP_RULES.includes(options.stop))
+      fail(`option stop: '${options.stop}' is not one of ${STOP_RULES.join(', ')}`);
     result.stop = options.stop;
   }
   if (options.clusterCount !== undefined) {
-    if (!Number.isInteger(options.clusterCount) || options.clusterCount < 1) fail('option clusterCount: must be a whole number >= 1');
+    if (!Number.isInteger(options.clusterCount) || options.clusterCount < 1)
+      fail('option clusterCount: must be a whole number >= 1');
     result.clusterCount = options.clusterCount;
   }
   if (options.maxError !== undefined) {
-    if (typeof options.maxError !== 'number' || !Number.isFinite(options.maxError)) fail('option maxError: must be a finite number');
+    if (typeof options.maxError !== 'number' || !Number.isFinite(options.maxError))
+      fail('option maxError: must be a finite number');
     result.maxError = options.maxError;
   }
   if (options.types !== undefined) {
     if (!Array.isArray(options.types)) fail('option types: must be an array of type names');
     for (const type of options.types) {
-      if (!PRIMITIVE_TYPES.includes(type)) fail(`option types: '${type}' is not one of ${PRIMITIVE_TYPES.join(', ')}`);
+      if (!PRIMITIVE_TYPES.includes(type))
+        fail(`option types: '${type}' is not one of ${PRIMITIVE_TYPES.join(', ')}`);
     }
     result.types = [...options.types];
   }
@@ -82,7 +86,8 @@ export class PrimsegSession {
    * @returns mesh info with `positions` (Float32Array) and `indices` (Uint32Array)
    */
   loadMesh(bytes, fileName, { weldTolerance = 0 } = {}) {
-    if (typeof fileName !== 'string') throw new PrimsegError('invalid_option', 'fileName must be a string');
+    if (typeof fileName !== 'string')
+      throw new PrimsegError('invalid_option', 'fileName must be a string');
     return unwrap(this._session.loadMesh(asBytes(bytes), fileName, Number(weldTolerance) || 0));
   }
 

@@ -26,7 +26,11 @@ function optionsFromAttributes(element) {
     if (count >= 1) Object.assign(options, { stop: 'clusters', clusterCount: count });
   }
   const types = element.getAttribute('types');
-  if (types) options.types = types.split(',').map((t) => t.trim()).filter(Boolean);
+  if (types)
+    options.types = types
+      .split(',')
+      .map((t) => t.trim())
+      .filter(Boolean);
   return options;
 }
 
@@ -43,7 +47,9 @@ export class PrimsegViewerElement extends HTMLElement {
 
   connectedCallback() {
     if (this.viewer) return;
-    const wasmUrl = this.getAttribute('wasm-url') || new URL(/* @vite-ignore */ './wasm/primseg_wasm.js', import.meta.url).href;
+    const wasmUrl =
+      this.getAttribute('wasm-url') ||
+      new URL(/* @vite-ignore */ './wasm/primseg_wasm.js', import.meta.url).href;
     const stage = this.shadowRoot.querySelector('.stage');
     const status = this.shadowRoot.querySelector('.status');
     this.viewer = new PrimsegViewer(stage, { wasmUrl });
@@ -51,7 +57,9 @@ export class PrimsegViewerElement extends HTMLElement {
       status.textContent = text;
       status.classList.toggle('error', isError);
     };
-    this.viewer.addEventListener('progress', (e) => show(`segmenting… ${Math.round(e.detail.fraction * 100)} %`));
+    this.viewer.addEventListener('progress', (e) =>
+      show(`segmenting… ${Math.round(e.detail.fraction * 100)} %`),
+    );
     this.viewer.addEventListener('result', (e) => {
       show(`${e.detail.result.clusterCount} clusters`);
       this.dispatchEvent(new CustomEvent('primseg-result', { detail: e.detail }));
@@ -88,8 +96,12 @@ export class PrimsegViewerElement extends HTMLElement {
 
   _load() {
     const src = this.getAttribute('src');
-    if (src) this.viewer.loadUrl(new URL(src, document.baseURI).href, optionsFromAttributes(this)).catch(() => {});
+    if (src)
+      this.viewer
+        .loadUrl(new URL(src, document.baseURI).href, optionsFromAttributes(this))
+        .catch(() => {});
   }
 }
 
-if (!customElements.get('primseg-viewer')) customElements.define('primseg-viewer', PrimsegViewerElement);
+if (!customElements.get('primseg-viewer'))
+  customElements.define('primseg-viewer', PrimsegViewerElement);

@@ -42,13 +42,15 @@ function convexHull2d(points) {
   const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
   const lower = [];
   for (const p of sorted) {
-    while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], p) <= 0) lower.pop();
+    while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], p) <= 0)
+      lower.pop();
     lower.push(p);
   }
   const upper = [];
   for (let i = sorted.length - 1; i >= 0; i--) {
     const p = sorted[i];
-    while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], p) <= 0) upper.pop();
+    while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], p) <= 0)
+      upper.pop();
     upper.push(p);
   }
   upper.pop();
@@ -117,7 +119,10 @@ function planeGeometry(primitive, vertexIds, positions) {
   if (hull.length < 3) return null;
   const corner = (q) => origin.clone().addScaledVector(u, q[0]).addScaledVector(v, q[1]);
   const flat = [];
-  const centre = hull.reduce((acc, q) => [acc[0] + q[0] / hull.length, acc[1] + q[1] / hull.length], [0, 0]);
+  const centre = hull.reduce(
+    (acc, q) => [acc[0] + q[0] / hull.length, acc[1] + q[1] / hull.length],
+    [0, 0],
+  );
   const c = corner(centre);
   for (let i = 0; i < hull.length; i++) {
     const a = corner(hull[i]);
@@ -185,7 +190,8 @@ function sphereGeometry(primitive, vertexIds, positions) {
   if (mean.length() > 1e-6 * directions.length) {
     mean.normalize();
     capAngle = 0;
-    for (const d of directions) capAngle = Math.max(capAngle, Math.acos(Math.min(1, Math.max(-1, d.dot(mean)))));
+    for (const d of directions)
+      capAngle = Math.max(capAngle, Math.acos(Math.min(1, Math.max(-1, d.dot(mean)))));
     if (capAngle > 0.95 * Math.PI) capAngle = Math.PI;
   } else {
     mean.set(0, 0, 1);
@@ -240,7 +246,12 @@ export function buildOverlays(mesh, result) {
   const axes = new THREE.Group();
   axes.name = 'overlay-axes';
   group.add(axes);
-  const axisMaterial = new THREE.LineBasicMaterial({ color: 0x1b1f2a, depthTest: false, transparent: true, opacity: 0.8 });
+  const axisMaterial = new THREE.LineBasicMaterial({
+    color: 0x1b1f2a,
+    depthTest: false,
+    transparent: true,
+    opacity: 0.8,
+  });
 
   const lists = clusterVertexLists(mesh.indices, result.faceLabels, result.clusters.length);
   const overshoot = 0.03 * (mesh.bboxDiagonal || 1);
@@ -258,15 +269,25 @@ export function buildOverlays(mesh, result) {
       const isCone = primitive.type === 'cone';
       const originArray = isCone ? primitive.apex : primitive.point;
       if (!isFiniteVector(originArray) || !isFiniteVector(primitive.axis)) continue;
-      if (isCone ? !(primitive.halfAngle > 0 && primitive.halfAngle < Math.PI / 2) : !(primitive.radius > 0)) continue;
+      if (
+        isCone
+          ? !(primitive.halfAngle > 0 && primitive.halfAngle < Math.PI / 2)
+          : !(primitive.radius > 0)
+      )
+        continue;
       const origin = vec(originArray);
       const axis = vec(primitive.axis).normalize();
       const extent = revolutionExtent(origin, axis, ids, mesh.positions);
       if (isCone) extent.tMin = Math.max(0, extent.tMin);
       const tanHalf = isCone ? Math.tan(primitive.halfAngle) : 0;
-      geometry = revolutionGeometry(origin, axis, extent, (t) => (isCone ? t * tanHalf : primitive.radius));
+      geometry = revolutionGeometry(origin, axis, extent, (t) =>
+        isCone ? t * tanHalf : primitive.radius,
+      );
       if (extent.tMax > extent.tMin) {
-        const line = new THREE.Line(axisLine(origin, axis, extent.tMin, extent.tMax, overshoot), axisMaterial);
+        const line = new THREE.Line(
+          axisLine(origin, axis, extent.tMin, extent.tMax, overshoot),
+          axisMaterial,
+        );
         line.renderOrder = 3;
         line.userData.clusterId = cluster.id;
         axes.add(line);

@@ -13,7 +13,10 @@ export class SegmentationClient {
    *   wasmUrl: absolute URL of primseg_wasm.js (its .wasm sits next to it)
    */
   constructor({ wasmUrl, createWorker = defaultCreateWorker }) {
-    this.wasmUrl = new URL(wasmUrl, globalThis.location ? globalThis.location.href : undefined).href;
+    this.wasmUrl = new URL(
+      wasmUrl,
+      globalThis.location ? globalThis.location.href : undefined,
+    ).href;
     this.createWorker = createWorker;
     this.worker = null;
     this.ready = null;
@@ -34,7 +37,9 @@ export class SegmentationClient {
     worker.onmessage = (event) => this._receive(event.data);
     worker.onerror = (event) => {
       event.preventDefault();
-      this._failAll(new PrimsegError('worker_error', event.message || 'the segmentation worker failed'));
+      this._failAll(
+        new PrimsegError('worker_error', event.message || 'the segmentation worker failed'),
+      );
       this._discardWorker();
     };
     this.ready = this._send({ type: 'init', wasmUrl: this.wasmUrl });

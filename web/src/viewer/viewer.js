@@ -82,11 +82,16 @@ export class PrimsegViewer extends EventTarget {
   async loadUrl(url, options) {
     const response = await fetch(url);
     if (!response.ok) {
-      const error = new PrimsegError('file_not_found', `cannot fetch ${url} (HTTP ${response.status})`);
+      const error = new PrimsegError(
+        'file_not_found',
+        `cannot fetch ${url} (HTTP ${response.status})`,
+      );
       this._emit('error', { code: error.code, message: error.message });
       throw error;
     }
-    const name = decodeURIComponent(new URL(url, location.href).pathname.split('/').pop() || 'mesh');
+    const name = decodeURIComponent(
+      new URL(url, location.href).pathname.split('/').pop() || 'mesh',
+    );
     return this.loadBytes(name, await response.arrayBuffer(), options);
   }
 
@@ -134,7 +139,9 @@ export class PrimsegViewer extends EventTarget {
     try {
       let result;
       if (this.client.heldFile && this.client.heldFile.bytes === model.bytes) {
-        result = await this.client.segment(options, { onProgress: (f) => this._progress(generation, f, model) });
+        result = await this.client.segment(options, {
+          onProgress: (f) => this._progress(generation, f, model),
+        });
       } else {
         // The worker was restarted (cancel) and no longer holds this model: send it again.
         result = await this.client.load(model.fileName, model.bytes, options, {
@@ -201,7 +208,8 @@ export class PrimsegViewer extends EventTarget {
   }
 
   _progress(generation, fraction, model) {
-    if (generation === this.generation) this._emit('progress', { fraction, fileName: model.fileName });
+    if (generation === this.generation)
+      this._emit('progress', { fraction, fileName: model.fileName });
   }
 
   _reportFailure(error, fileName) {
@@ -221,7 +229,11 @@ export class PrimsegViewer extends EventTarget {
    * {mode: 'clusters'|'error', wireframe: bool, overlays: {plane, cylinder, sphere, cone: bool}, axes: bool}
    */
   setView(changes = {}) {
-    const next = { ...this.view, ...changes, overlays: { ...this.view.overlays, ...(changes.overlays || {}) } };
+    const next = {
+      ...this.view,
+      ...changes,
+      overlays: { ...this.view.overlays, ...(changes.overlays || {}) },
+    };
     const recolor = next.mode !== this.view.mode;
     this.view = next;
     if (recolor) this._updateColors();
