@@ -121,7 +121,9 @@ class HierarchicalClustering {
   std::vector<std::vector<uint32_t>> pairsOfCluster_;
   std::vector<uint32_t> scratchPairOf_;  // cluster -> pair with the surviving cluster
   std::vector<uint32_t> lastChange_;     // cluster -> merges done when it last grew
-  std::vector<uint32_t> touchedPairs_;   // scratch: pairs whose shared boundary a merge changed
+  std::vector<uint32_t> touchedPairs_;
+  mutable std::vector<uint32_t> vertexVisit_;  // smoothnessChange scratch: stamp per vertex
+  mutable uint32_t visitStamp_ = 0;  // scratch: pairs whose shared boundary a merge changed
   uint32_t mergeCount_ = 0;
   // A binary heap (std::push_heap/pop_heap with LaterInQueue, as std::priority_queue) that
   // compactQueue() can sweep: superseded entries would otherwise pile up to several per face.
@@ -143,6 +145,7 @@ void HierarchicalClustering::initialise() {
   pairsOfCluster_.assign(faceCount, {});
   scratchPairOf_.assign(faceCount, kNone);
   lastChange_.assign(faceCount, 0);
+  vertexVisit_.assign(mesh_.vertexCount(), 0);
 
   edgeLength_.resize(mesh_.edgeVertices.size());
   for (size_t e = 0; e < mesh_.edgeVertices.size(); ++e) {
@@ -200,14 +203,16 @@ double HierarchicalClustering::smoothnessChange(const ClusterPair& pair) const {
   const uint32_t a = pair.a, b = pair.b;
   const auto clusterOf = [&](uint32_t f) { return clusterOfFace_[f]; };
   double change = 0.0;
-  uint32_t visited[64];
-  int visitedCount = 0;
+  // Each vertex of the shared boundary once (a stamp per vertex: exact for any length).
+  uint32_t stamp = ++visitStamp_;
+  if (stamp == 0) {  // wrapped around
+    std::fill(vertexVisit_.begin(), vertexVisit_.end(), 0u);
+    stamp = visitStamp_ = 1;
+  }
   for (uint32_t n = pair.firstSharedEdge; n != kNone; n = sharedEdgeNodes_[n].next) {
     for (uint32_t v : mesh_.edgeVertices[sharedEdgeNodes_[n].edge]) {
-      bool seen = false;
-      for (int k = 0; k < visitedCount && !seen; ++k) seen = visited[k] == v;
-      if (seen) continue;
-      if (visitedCount < 64) visited[visitedCount++] = v;
+      if (vertexVisit_[v] == stamp) continue;
+      vertexVisit_[v] = stamp;
       change += turning_.mergeTurningChangeAt(v, a, b, clusterOf);
     }
   }
