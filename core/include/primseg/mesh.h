@@ -43,14 +43,14 @@ Expected<TriangleSoup> readMeshBytes(const uint8_t* bytes, size_t size,
 
 /// What building the mesh found and fixed. Counts, never silent.
 struct RepairReport {
-  size_t inputVertices = 0;      // positions in the file
-  size_t weldedVertices = 0;     // positions merged into an identical (or, with a tolerance, near) one
-  size_t unusedVertices = 0;     // vertices no triangle refers to
-  size_t degenerateFaces = 0;    // zero-area triangles (kept in place, labelled with a neighbour)
-  size_t duplicateFaces = 0;     // same three vertices as an earlier triangle (kept, flagged)
-  size_t nonManifoldEdges = 0;   // edges with three or more faces
-  size_t boundaryEdges = 0;      // edges with one face
-  size_t flippedFaces = 0;       // faces whose orientation disagrees with their component's
+  size_t inputVertices = 0;   // positions in the file
+  size_t weldedVertices = 0;  // positions merged into an identical (or, with a tolerance, near) one
+  size_t unusedVertices = 0;  // vertices no triangle refers to
+  size_t degenerateFaces = 0;   // zero-area triangles (kept in place, labelled with a neighbour)
+  size_t duplicateFaces = 0;    // same three vertices as an earlier triangle (kept, flagged)
+  size_t nonManifoldEdges = 0;  // edges with three or more faces
+  size_t boundaryEdges = 0;     // edges with one face
+  size_t flippedFaces = 0;      // faces whose orientation disagrees with their component's
 };
 
 struct WeldOptions {
@@ -62,11 +62,11 @@ struct WeldOptions {
 /// An indexed triangle mesh with face adjacency. Built once, read-only afterwards.
 struct Mesh {
   std::vector<Eigen::Vector3d> vertices;
-  std::vector<Triangle> faces;                 // input order
-  std::vector<Eigen::Vector3d> faceNormals;    // unit, orientation made consistent per component
-                                               // where the surface is orientable; zero if degenerate
+  std::vector<Triangle> faces;               // input order
+  std::vector<Eigen::Vector3d> faceNormals;  // unit, orientation made consistent per component
+                                             // where the surface is orientable; zero if degenerate
   std::vector<double> faceAreas;
-  std::vector<uint8_t> faceIsDegenerate;       // 1 for zero-area faces
+  std::vector<uint8_t> faceIsDegenerate;  // 1 for zero-area faces
 
   /// Undirected edges: `edgeVertices[e]` (sorted pair) and the faces around each edge in CSR
   /// form: faces of edge e are `edgeFaceList[edgeFaceOffsets[e] .. edgeFaceOffsets[e+1])`.
@@ -76,7 +76,7 @@ struct Mesh {
   /// `faceEdges[f][k]` is the edge from corner k to corner (k+1)%3 of face f.
   std::vector<std::array<uint32_t, 3>> faceEdges;
 
-  std::vector<uint32_t> faceComponent;   // connected component id per face (through shared edges)
+  std::vector<uint32_t> faceComponent;  // connected component id per face (through shared edges)
   uint32_t componentCount = 0;
 
   Eigen::Vector3d bboxMin = Eigen::Vector3d::Zero();

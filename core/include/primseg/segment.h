@@ -21,11 +21,11 @@ enum class StopRule {
 
 struct SegmentOptions {
   StopRule stop = StopRule::kAutomatic;
-  uint32_t clusterCount = 0;   // kClusterCount: >= 1
-  double maxError = 0.0;       // kErrorBound: > 0, relative to the bbox diagonal
+  uint32_t clusterCount = 0;  // kClusterCount: >= 1
+  double maxError = 0.0;      // kErrorBound: > 0, relative to the bbox diagonal
   PrimitiveTypeMask allowedTypes = kAllPrimitiveTypes;  // non-empty
-  bool boundarySmoothness = true;  // eq. 7 term of the merge cost
-  bool refineBoundaries = true;    // post-pass moving boundary faces to a better-fitting neighbour
+  bool boundarySmoothness = true;                       // eq. 7 term of the merge cost
+  bool refineBoundaries = true;  // post-pass moving boundary faces to a better-fitting neighbour
 };
 
 /// Checks ranges; returns an Error with code kInvalidOption naming the bad option.
@@ -36,16 +36,17 @@ struct Cluster {
   Primitive primitive;
   uint32_t faceCount = 0;
   double area = 0.0;
-  double rms = 0.0;       // true RMS distance of the cluster's vertices to its primitive (model units)
+  double rms = 0.0;  // true RMS distance of the cluster's vertices to its primitive (model units)
   double maxError = 0.0;  // true max distance of the cluster's vertices to its primitive
 };
 
 struct Segmentation {
   std::vector<uint32_t> faceLabels;  // input face order, values 0..clusters.size()-1
   std::vector<Cluster> clusters;     // clusters[i].id == i
-  std::vector<float> vertexError;    // per vertex: distance to its nearest incident cluster's primitive
-  double boundaryLength = 0.0;       // total length of edges between different clusters
-  double bdRate = 0.0;               // boundaryLength / bbox diagonal (paper Table 1)
+  std::vector<float>
+      vertexError;              // per vertex: distance to its nearest incident cluster's primitive
+  double boundaryLength = 0.0;  // total length of edges between different clusters
+  double bdRate = 0.0;          // boundaryLength / bbox diagonal (paper Table 1)
 };
 
 /// One merge of the hierarchy. Nodes 0..faceCount-1 are the faces; merge i creates node
@@ -53,19 +54,17 @@ struct Segmentation {
 struct MergeStep {
   uint32_t left = 0;
   uint32_t right = 0;
-  float cost = 0.0f;         // eq. 1 cost at the time of the merge
-  float relativeRms = 0.0f;  // RMS fit error of the union / bbox diagonal
+  float cost = 0.0f;                           // eq. 1 cost at the time of the merge
+  float relativeRms = 0.0f;                    // RMS fit error of the union / bbox diagonal
   PrimitiveType type = PrimitiveType::kPlane;  // primitive chosen for the union
 };
 
 struct MergeTree {
   uint32_t faceCount = 0;
-  uint32_t componentCount = 0;       // the tree is a forest: at least this many clusters remain
-  std::vector<MergeStep> steps;      // in merge order
+  uint32_t componentCount = 0;   // the tree is a forest: at least this many clusters remain
+  std::vector<MergeStep> steps;  // in merge order
   uint32_t automaticClusterCount = 1;
-  uint32_t minClusterCount() const {
-    return faceCount - static_cast<uint32_t>(steps.size());
-  }
+  uint32_t minClusterCount() const { return faceCount - static_cast<uint32_t>(steps.size()); }
 };
 
 /// Called every few percent of the work with a fraction in [0,1]; return false to cancel.

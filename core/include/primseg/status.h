@@ -9,18 +9,18 @@
 namespace primseg {
 
 enum class ErrorCode {
-  kFileNotFound = 1,    // path does not exist or cannot be opened
-  kNotAFile,            // path is a directory or another non-regular file
-  kEmptyFile,           // zero bytes
-  kUnknownFormat,       // extension / content not STL, OBJ or OFF
-  kTruncated,           // the file ends before its own header says it should
-  kParseError,          // malformed number or token
-  kIndexOutOfRange,     // face refers to a vertex that does not exist (or index 0 in OBJ)
-  kNonFiniteCoordinate, // NaN or inf in a vertex position
-  kNoFaces,             // a mesh without any (non-degenerate) triangle
-  kInvalidOption,       // an option value outside its documented range
-  kCancelled,           // the progress callback asked to stop
-  kInvalidTruth,        // ground-truth label file malformed or not matching the mesh
+  kFileNotFound = 1,     // path does not exist or cannot be opened
+  kNotAFile,             // path is a directory or another non-regular file
+  kEmptyFile,            // zero bytes
+  kUnknownFormat,        // extension / content not STL, OBJ or OFF
+  kTruncated,            // the file ends before its own header says it should
+  kParseError,           // malformed number or token
+  kIndexOutOfRange,      // face refers to a vertex that does not exist (or index 0 in OBJ)
+  kNonFiniteCoordinate,  // NaN or inf in a vertex position
+  kNoFaces,              // a mesh without any (non-degenerate) triangle
+  kInvalidOption,        // an option value outside its documented range
+  kCancelled,            // the progress callback asked to stop
+  kInvalidTruth,         // ground-truth label file malformed or not matching the mesh
 };
 
 /// Stable lower-case identifier of a code, for JSON and the JS Error's `code` field.
@@ -35,7 +35,7 @@ struct Error {
 template <class T>
 class Expected {
  public:
-  Expected(T value) : state_(std::move(value)) {}   // NOLINT: implicit by design
+  Expected(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design
   Expected(Error error) : state_(std::move(error)) {}  // NOLINT: implicit by design
 
   bool ok() const { return std::holds_alternative<T>(state_); }
