@@ -10,18 +10,37 @@ using moments_detail::kSymmetricTables;
 }  // namespace
 
 void PositionMoments::addPoint(const Eigen::Vector3d& q, double weight) {
-  const auto& index = kSymmetricTables;
+  // Entries in the order of kSymmetricTables.entries3/entries4, written out (speed: constant
+  // indices); each product is formed left to right as in weight·q_i·q_j·q_k(·q_l).
+  const double x = q[0], y = q[1], z = q[2];
   s0 += weight;
   s1 += weight * q;
   s2.noalias() += weight * q * q.transpose();
-  for (int e = 0; e < 10; ++e) {
-    const auto& m = index.entries3[e];
-    s3[e] += weight * q[m[0]] * q[m[1]] * q[m[2]];
-  }
-  for (int e = 0; e < 15; ++e) {
-    const auto& m = index.entries4[e];
-    s4[e] += weight * q[m[0]] * q[m[1]] * q[m[2]] * q[m[3]];
-  }
+  s3[0] += weight * x * x * x;
+  s3[1] += weight * x * x * y;
+  s3[2] += weight * x * x * z;
+  s3[3] += weight * x * y * y;
+  s3[4] += weight * x * y * z;
+  s3[5] += weight * x * z * z;
+  s3[6] += weight * y * y * y;
+  s3[7] += weight * y * y * z;
+  s3[8] += weight * y * z * z;
+  s3[9] += weight * z * z * z;
+  s4[0] += weight * x * x * x * x;
+  s4[1] += weight * x * x * x * y;
+  s4[2] += weight * x * x * x * z;
+  s4[3] += weight * x * x * y * y;
+  s4[4] += weight * x * x * y * z;
+  s4[5] += weight * x * x * z * z;
+  s4[6] += weight * x * y * y * y;
+  s4[7] += weight * x * y * y * z;
+  s4[8] += weight * x * y * z * z;
+  s4[9] += weight * x * z * z * z;
+  s4[10] += weight * y * y * y * y;
+  s4[11] += weight * y * y * y * z;
+  s4[12] += weight * y * y * z * z;
+  s4[13] += weight * y * z * z * z;
+  s4[14] += weight * z * z * z * z;
 }
 
 void PositionMoments::add(const PositionMoments& other) {
