@@ -29,8 +29,8 @@ class ConeFitter final : public PrimitiveFitter {
     if (spreadBound >= 0.0 && spreadBound < 0.999 * fit_limits::kMinNormalSpread) return result;
     const Eigen::Vector3d meanNormal = nm.n1 / nm.area;
     const Eigen::Matrix3d normalSecond = nm.n2 / nm.area;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> centredEigen(
-        normalSecond - meanNormal * meanNormal.transpose());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> centredEigen;  // closed form: see fit_plane.cpp
+    centredEigen.computeDirect(normalSecond - meanNormal * meanNormal.transpose());
     if (centredEigen.eigenvalues()[1] < fit_limits::kMinNormalSpread) return result;
     if (centredEigen.eigenvalues()[0] > fit_limits::kMaxNormalDeviation) return result;
     Eigen::Vector3d axis = centredEigen.eigenvectors().col(0).normalized();
@@ -38,7 +38,8 @@ class ConeFitter final : public PrimitiveFitter {
     // Tangent planes meet at the apex; a near-singular system means parallel-ish planes
     // (a cylinder) and no apex.
     if (nm.smallestEigenvalueClearlyBelow(fit_limits::kMinApexConditioning)) return result;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> secondEigen(normalSecond);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> secondEigen;
+    secondEigen.computeDirect(normalSecond, Eigen::EigenvaluesOnly);
     if (secondEigen.eigenvalues()[0] < fit_limits::kMinApexConditioning) return result;
     const Eigen::Vector3d apex = nm.n2.ldlt().solve(nm.tangentOffset);
     if (!apex.allFinite()) return result;

@@ -25,7 +25,8 @@ class CylinderFitter final : public PrimitiveFitter {
     // NormalMoments::middleSpreadUpperBound; the 0.999 keeps solver round-off out of it).
     const double spreadBound = nm.middleSpreadUpperBound();
     if (spreadBound >= 0.0 && spreadBound < 0.999 * fit_limits::kMinNormalSpread) return result;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> normalEigen(nm.n2 / nm.area);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> normalEigen;  // closed form: see fit_plane.cpp
+    normalEigen.computeDirect(nm.n2 / nm.area);
     // Normals must turn around the axis, or the cluster is flat (a plane's job).
     if (normalEigen.eigenvalues()[1] < fit_limits::kMinNormalSpread) return result;
     // ... and be orthogonal to it: a cone's normals are not.

@@ -27,7 +27,8 @@ class SphereFitter final : public PrimitiveFitter {
     // Normals must spread in two directions: a sphere patch is curved both ways.
     // Speed: a cluster curved one way only (λ0 ≈ 0) is rejected without the eigen-solver.
     if (nm.smallestEigenvalueClearlyBelow(fit_limits::kMinNormalSpread)) return result;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> normalEigen(nm.n2 / nm.area);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> normalEigen;  // closed form: see fit_plane.cpp
+    normalEigen.computeDirect(nm.n2 / nm.area, Eigen::EigenvaluesOnly);
     if (normalEigen.eigenvalues()[1] < fit_limits::kMinNormalSpread ||
         normalEigen.eigenvalues()[0] < fit_limits::kMinNormalSpread)
       return result;
