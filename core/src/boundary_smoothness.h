@@ -79,6 +79,10 @@ class BoundaryTurning {
         turning[set] = 0.0;
       } else if (boundaryEdges[set] != 2) {
         turning[set] = boundaryEdges[set] * kHalfPi;
+      } else if (set == 2 && boundaryEdges[1] == 2 && ends[2][0] == ends[1][0] &&
+                 ends[2][1] == ends[1][1]) {
+        // Inside a shared boundary A and B turn along the same two edges: the same angle.
+        turning[set] = turning[1];
       } else {
         const auto x = (mesh_.vertices[ends[set][0]] - mesh_.vertices[v]).normalized();
         const auto y = (mesh_.vertices[ends[set][1]] - mesh_.vertices[v]).normalized();
