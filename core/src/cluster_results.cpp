@@ -123,12 +123,16 @@ Primitive toModelFrame(Primitive p, const NormalizedFrame& frame) {
 std::vector<ClusterFits> fitClusterPrimitives(const Mesh& mesh, const NormalizedFrame& frame,
                                               const std::vector<uint32_t>& faceLabels,
                                               const std::vector<PrimitiveType>& clusterTypes,
-                                              PrimitiveTypeMask allowedTypes) {
+                                              PrimitiveTypeMask allowedTypes,
+                                              const std::vector<ClusterFits>* previous,
+                                              const std::vector<uint8_t>* changed) {
   const size_t clusterCount = clusterTypes.size();
   std::vector<ClusterStats> stats(clusterCount);
   std::vector<bool> started(clusterCount, false);
+  const auto keep = [&](size_t c) { return previous && changed && !(*changed)[c]; };
   for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
     const uint32_t c = faceLabels[f];
+    if (keep(c)) continue;
     if (!started[c]) {
       stats[c] = ClusterStats::ofFace(mesh, f, frame);
       started[c] = true;
@@ -138,6 +142,10 @@ std::vector<ClusterFits> fitClusterPrimitives(const Mesh& mesh, const Normalized
   }
   std::vector<ClusterFits> fits(clusterCount);
   for (size_t c = 0; c < clusterCount; ++c) {
+    if (keep(c)) {
+      fits[c] = (*previous)[c];
+      continue;
+    }
     PrimitiveFit fit = primitiveFitters()[static_cast<int>(clusterTypes[c])]->fit(stats[c]);
     if (!fit.valid) {
       const ClusterSummary none{PrimitiveType::kPlane, 0.0, 0.0};

@@ -19,10 +19,14 @@ struct ClusterFits {
 
 /// Moment-based fit of each cluster with its recorded type (falling back to the best allowed
 /// type when that type cannot fit the cluster as labelled), plus the alternatives.
+/// With `previous` and `changed` (one flag per cluster), only the changed clusters are fitted
+/// again; the others keep their previous fits.
 std::vector<ClusterFits> fitClusterPrimitives(const Mesh& mesh, const NormalizedFrame& frame,
                                               const std::vector<uint32_t>& faceLabels,
                                               const std::vector<PrimitiveType>& clusterTypes,
-                                              PrimitiveTypeMask allowedTypes);
+                                              PrimitiveTypeMask allowedTypes,
+                                              const std::vector<ClusterFits>* previous = nullptr,
+                                              const std::vector<uint8_t>* changed = nullptr);
 
 /// Refits every primitive on its cluster's vertices (true distances), settles the type of each
 /// cluster on those distances, converts to model units and measures rms / max distance,

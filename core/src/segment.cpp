@@ -51,9 +51,15 @@ Segmentation cutMergeTree(const Mesh& mesh, const MergeTree& tree, uint32_t clus
   if (options.refineBoundaries) {
     std::vector<Primitive> recorded;
     for (const ClusterFits& f : fits) recorded.push_back(f.recorded);
-    if (refineBoundaries(mesh, frame, recorded, cut.faceLabels))
-      fits =
-          fitClusterPrimitives(mesh, frame, cut.faceLabels, cut.clusterTypes, options.allowedTypes);
+    const std::vector<uint32_t> before = cut.faceLabels;
+    if (refineBoundaries(mesh, frame, recorded, cut.faceLabels)) {
+      // Only the clusters that gave or took faces need new statistics and fits.
+      std::vector<uint8_t> changed(fits.size(), 0);
+      for (size_t f = 0; f < before.size(); ++f)
+        if (before[f] != cut.faceLabels[f]) changed[before[f]] = changed[cut.faceLabels[f]] = 1;
+      fits = fitClusterPrimitives(mesh, frame, cut.faceLabels, cut.clusterTypes,
+                                  options.allowedTypes, &fits, &changed);
+    }
   }
   return finishSegmentation(mesh, frame, std::move(cut.faceLabels), fits);
 }
