@@ -18,12 +18,7 @@ class SphereFitter final : public PrimitiveFitter {
     PrimitiveFit result;
     const PositionMoments& m = stats.positions;
     const NormalMoments& nm = stats.normals;
-    if (m.s0 <= 0.0 || nm.area <= 0.0) return result;
-    // Speed: a flat cluster is rejected below without an eigen-solver when even an upper bound
-    // of the middle normal eigenvalue is clearly under the threshold (same answer, see
-    // NormalMoments::middleSpreadUpperBound; the 0.999 keeps solver round-off out of it).
-    const double spreadBound = nm.middleSpreadUpperBound();
-    if (spreadBound >= 0.0 && spreadBound < 0.999 * fit_limits::kMinNormalSpread) return result;
+    if (!mayBeCurved(stats)) return result;
     // Normals must spread in two directions: a sphere patch is curved both ways.
     // Speed: a cluster curved one way only (λ0 ≈ 0) is rejected without the eigen-solver.
     if (nm.smallestEigenvalueClearlyBelow(fit_limits::kMinNormalSpread)) return result;

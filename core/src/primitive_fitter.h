@@ -27,6 +27,13 @@ class PrimitiveFitter {
   virtual PrimitiveFit fit(const ClusterStats& stats) const = 0;
 };
 
+/// Whether a curved type may claim the cluster at all: it has area, and its normals are not
+/// certainly flat. Speed: a flat cluster is rejected without an eigen-solver when even an upper
+/// bound of the middle normal eigenvalue is clearly under kMinNormalSpread (the same answer as
+/// the fitters' own test, see NormalMoments::middleSpreadUpperBound; the 0.999 keeps solver
+/// round-off out of it).
+bool mayBeCurved(const ClusterStats& stats);
+
 const PrimitiveFitter& planeFitter();
 const PrimitiveFitter& cylinderFitter();
 const PrimitiveFitter& sphereFitter();
