@@ -19,7 +19,8 @@ namespace {
 // Measured on fusion360_brepnet/123091_2ebff124_3 at the oracle count (segmentation of commit
 // dbd6d0c), minus a margin of 0.05.
 constexpr double kOracleMeanIoUFloor = 0.95;           // measured 1.000
-constexpr double kOracleTypeAccuracyAreaFloor = 0.76;  // measured 0.812
+constexpr double kOracleTypeAccuracyAreaFloor = 0.95;  // measured 1.000 (0.812 before the
+                                                       // drafted cones were recognised)
 
 bool fileExists(const std::string& path) {
   return static_cast<bool>(std::ifstream(path));
