@@ -12,6 +12,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
+import { replaceResultsSection } from './results-section.mjs';
 
 const scriptPath = fileURLToPath(import.meta.url);
 const repo = path.resolve(path.dirname(scriptPath), '..');
@@ -264,20 +265,7 @@ if (write) {
     '',
     ...(errors.length ? ['Errors:', '', ...errors.map((e) => `- ${e}`), ''] : []),
   ].join('\n');
-  const resultsPath = path.join(repo, 'bench', 'RESULTS.md');
-  let text = fs.existsSync(resultsPath)
-    ? fs.readFileSync(resultsPath, 'utf8')
-    : '# Benchmark results\n\n';
-  const start = text.search(/^## Quality\s*$/m);
-  if (start >= 0) {
-    const rest = text.slice(start + 1);
-    const next = rest.search(/^## /m);
-    const end = next >= 0 ? start + 1 + next : text.length;
-    text = text.slice(0, start) + section + '\n' + text.slice(end);
-  } else {
-    text = text.replace(/\s*$/, '\n\n') + section;
-  }
-  fs.writeFileSync(resultsPath, text.replace(/\s*$/, '\n'));
+  const resultsPath = replaceResultsSection(repo, 'Quality', section);
   console.log(
     `\nbench/quality: wrote the Quality section of ${path.relative(process.cwd(), resultsPath)}`,
   );

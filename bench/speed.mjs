@@ -15,6 +15,7 @@ import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { replaceResultsSection } from './results-section.mjs';
 
 const scriptPath = fileURLToPath(import.meta.url);
 const repo = path.resolve(path.dirname(scriptPath), '..');
@@ -371,24 +372,7 @@ if (write) {
     '',
     ...(errors.length ? ['Errors:', '', ...errors.map((e) => `- ${e}`), ''] : []),
   ].join('\n');
-  const resultsPath = path.join(repo, 'bench', 'RESULTS.md');
-  let text = fs.existsSync(resultsPath)
-    ? fs.readFileSync(resultsPath, 'utf8')
-    : '# Benchmark results\n\n';
-  const start = text.search(/^## Speed\s*$/m);
-  if (start >= 0) {
-    const rest = text.slice(start + 1);
-    const next = rest.search(/^## /m);
-    const end = next >= 0 ? start + 1 + next : text.length;
-    // The hand-written notes (### Profile and changes ...) stay below the new table.
-    const old = text.slice(start, end);
-    const notesAt = old.search(/^### Profile and changes/m);
-    const notes = notesAt >= 0 ? old.slice(notesAt).replace(/\s*$/, '\n') : '';
-    text = text.slice(0, start) + section + '\n' + notes + (notes ? '\n' : '') + text.slice(end);
-  } else {
-    text = text.replace(/\s*$/, '\n\n') + section;
-  }
-  fs.writeFileSync(resultsPath, text.replace(/\s*$/, '\n'));
+  const resultsPath = replaceResultsSection(repo, 'Speed', section, 'Profile and changes');
   console.log(
     `\nbench/speed: wrote the Speed section of ${path.relative(process.cwd(), resultsPath)}`,
   );
